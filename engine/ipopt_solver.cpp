@@ -72,13 +72,15 @@ class TnlpAdapter : public Ipopt::TNLP {
     n_ = problem.numVariables();
     m_ = problem.numConstraints();
     problem.jacobianPattern(rows_, cols_);
-    if (rows_.size() != cols_.size())
-      throw std::invalid_argument("NlpProblem: Jacobian pattern sizes differ");
-    for (size_t k = 0; k < rows_.size(); ++k) {
-      if (rows_[k] < 0 || rows_[k] >= m_ || cols_[k] < 0 || cols_[k] >= n_) {
-        throw std::invalid_argument("NlpProblem: Jacobian pattern entry " + std::to_string(k) +
-                                    " outside the " + std::to_string(m_) + " x " +
-                                    std::to_string(n_) + " matrix");
+    checkPattern(rows_, cols_, m_, "Jacobian");
+    exact_hessian_ = problem.hasHessian() && !options.limited_memory_hessian;
+    if (exact_hessian_) {
+      problem.hessianPattern(hess_rows_, hess_cols_);
+      checkPattern(hess_rows_, hess_cols_, n_, "Hessian");
+      for (size_t k = 0; k < hess_rows_.size(); ++k) {
+        if (hess_rows_[k] < hess_cols_[k])
+          throw std::invalid_argument("NlpProblem: Hessian pattern entry " + std::to_string(k) +
+                                      " lies above the diagonal");
       }
     }
     xl_.resize(n_);
@@ -93,7 +95,7 @@ class TnlpAdapter : public Ipopt::TNLP {
     n = n_;
     m = m_;
     nnz_jac = static_cast<Ipopt::Index>(rows_.size());
-    nnz_h = 0;
+    nnz_h = static_cast<Ipopt::Index>(hess_rows_.size());
     style = C_STYLE;
     return true;
   }
@@ -144,6 +146,20 @@ class TnlpAdapter : public Ipopt::TNLP {
     return true;
   }
 
+  bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index, Ipopt::Index* i_row,
+              Ipopt::Index* j_col, Ipopt::Number* values) override {
+    if (values == nullptr) {
+      std::copy(hess_rows_.begin(), hess_rows_.end(), i_row);
+      std::copy(hess_cols_.begin(), hess_cols_.end(), j_col);
+    } else {
+      problem_.hessianValues(x, obj_factor, lambda, values);
+    }
+    return true;
+  }
+
+  bool usesProblemHessian() const { return exact_hessian_; }
+
   bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
                              Ipopt::Number inf_pr, Ipopt::Number, Ipopt::Number, Ipopt::Number,
                              Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
@@ -166,11 +182,26 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
  private:
+  void checkPattern(const std::vector<int>& rows, const std::vector<int>& cols, int num_rows,
+                    const char* what) const {
+    if (rows.size() != cols.size())
+      throw std::invalid_argument(std::string("NlpProblem: ") + what + " pattern sizes differ");
+    for (size_t k = 0; k < rows.size(); ++k) {
+      if (rows[k] < 0 || rows[k] >= num_rows || cols[k] < 0 || cols[k] >= n_) {
+        throw std::invalid_argument(std::string("NlpProblem: ") + what + " pattern entry " +
+                                    std::to_string(k) + " outside the " +
+                                    std::to_string(num_rows) + " x " + std::to_string(n_) +
+                                    " matrix");
+      }
+    }
+  }
+
   NlpProblem& problem_;
   const IpoptOptions& options_;
   IpoptResult& result_;
   int n_ = 0, m_ = 0;
-  std::vector<int> rows_, cols_;
+  bool exact_hessian_ = false;
+  std::vector<int> rows_, cols_, hess_rows_, hess_cols_;
   Eigen::VectorXd xl_, xu_, gl_, gu_;
 };
 
@@ -179,7 +210,8 @@ class TnlpAdapter : public Ipopt::TNLP {
 IpoptResult solveWithIpopt(NlpProblem& problem, const IpoptOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   IpoptResult result;
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new TnlpAdapter(problem, o, result);
+  Ipopt::SmartPtr<TnlpAdapter> adapter = new TnlpAdapter(problem, o, result);
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = Ipopt::GetRawPtr(adapter);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", o.print_level);
   app->Options()->SetStringValue("sb", "yes");          // no banner
@@ -206,8 +238,12 @@ IpoptResult solveWithIpopt(NlpProblem& problem, const IpoptOptions& o) {
   app->Options()->SetNumericValue("tol", o.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", o.constraint_tolerance);
   if (o.max_wall_s > 0.0) app->Options()->SetNumericValue("max_cpu_time", o.max_wall_s);
-  set("hessian_approximation", "limited-memory");
-  set("limited_memory_max_history", std::to_string(o.limited_memory_history));
+  if (adapter->usesProblemHessian()) {
+    set("hessian_approximation", "exact");
+  } else {
+    set("hessian_approximation", "limited-memory");
+    set("limited_memory_max_history", std::to_string(o.limited_memory_history));
+  }
   set("mumps_mem_percent", std::to_string(o.mumps_mem_percent));
   for (const auto& [name, value] : o.extra) set(name, value);
 

@@ -1,8 +1,8 @@
 #pragma once
 // The Ipopt adapter: the only place dhsim touches Ipopt's C++ interface (no Ipopt type leaves
-// ipopt_solver.cpp). MUMPS and the limited-memory Hessian (NlpProblem supplies no second
-// derivatives); an `ipopt.opt` file in the
-// working directory is ignored, so runs do not depend on where they start.
+// ipopt_solver.cpp). MUMPS; the problem's own Hessian of the Lagrangian when it supplies one, else
+// the limited-memory quasi-Newton approximation; an `ipopt.opt` file in the working directory is
+// ignored, so runs do not depend on where they start.
 
 #include <Eigen/Core>
 #include <functional>
@@ -19,6 +19,9 @@ struct IpoptOptions {
   double constraint_tolerance = 1e-8;  ///< Ipopt constr_viol_tol
   double max_wall_s = 0.0;             ///< 0: no limit
   int print_level = 0;                 ///< Ipopt's own output (0: silent)
+  /// Approximate the Hessian by limited-memory quasi-Newton updates even when the problem supplies
+  /// its own (always so when it does not).
+  bool limited_memory_hessian = false;
   /// Pairs kept by the limited-memory Hessian. Measured both ways: on the small two-link-arm
   /// collocation tests 50 pairs cut the iterations 3-6 fold (178 -> 31), on the 30-DOF lever pull
   /// and on posture prediction they cost more than they save (lever, 6 intervals: 441 iterations

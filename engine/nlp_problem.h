@@ -1,8 +1,8 @@
 #pragma once
 // A smooth nonlinear program for a gradient-based solver:
 //   minimize f(x)  subject to  x_L <= x <= x_U,  g_L <= g(x) <= g_U,
-// with a sparse constraint Jacobian given as a fixed (row, column) pattern. No solver types here;
-// engine/ipopt_solver.h solves it with Ipopt.
+// with a sparse constraint Jacobian given as a fixed (row, column) pattern and, optionally, the
+// Hessian of the Lagrangian. No solver types here; engine/ipopt_solver.h solves it with Ipopt.
 
 #include <Eigen/Core>
 #include <vector>
@@ -27,6 +27,17 @@ class NlpProblem {
   virtual void jacobianPattern(std::vector<int>& rows, std::vector<int>& columns) const = 0;
   /// Values in the order of jacobianPattern().
   virtual void jacobianValues(const double* x, double* values) = 0;
+
+  /// Whether the problem supplies second derivatives; without them the solver approximates them
+  /// (limited-memory quasi-Newton).
+  virtual bool hasHessian() const { return false; }
+  /// The nonzero pattern of the lower triangle (row >= column) of the Hessian of the Lagrangian
+  /// sigma f(x) + sum_j lambda_j g_j(x), fixed for the problem's life (0-based).
+  virtual void hessianPattern(std::vector<int>& /*rows*/, std::vector<int>& /*columns*/) const {}
+  /// Values in the order of hessianPattern() at x, for objective factor sigma and constraint
+  /// multipliers lambda (numConstraints()).
+  virtual void hessianValues(const double* /*x*/, double /*sigma*/, const double* /*lambda*/,
+                             double* /*values*/) {}
 };
 
 }  // namespace dhsim::engine

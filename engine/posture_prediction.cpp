@@ -22,6 +22,8 @@ constexpr double kClosestRegularization = 1e-4;
 /// Exponent of the superquadric that stands for an obstacle box, and its circumscribing scale.
 constexpr double kBoxExponent = 16.0;
 const double kBoxScale = std::pow(3.0, 1.0 / kBoxExponent);
+/// Iteration limit of the direct solve from a warm start before the closest-posture search.
+constexpr int kWarmStartIterations = 30;
 /// Iteration limit of each damped least-squares pass.
 constexpr int kLmIterations = 300;
 /// Fraction of a range within which a joint is reported near its limit.
@@ -277,6 +279,24 @@ double boxNorm(const Eigen::Vector3d& p_G, const Resolved::Box& b, Eigen::Vector
   return umax * norm_s;
 }
 
+/// Second derivatives of boxNorm with respect to p_G (3 x 3).
+Eigen::Matrix3d boxNormHessian(const Eigen::Vector3d& p_G, const Resolved::Box& b) {
+  const Eigen::Vector3d u = (p_G - b.centre).cwiseQuotient(b.half);
+  Eigen::Vector3d d_dp;
+  const double norm = boxNorm(p_G, b, &d_dp);
+  if (norm == 0.0) return Eigen::Matrix3d::Zero();
+  // d_dp_c = (u_c / N)^15 / h_c, so d/dp_d = 15 (u_c / N)^14 / h_c (delta_cd / (h_d N) -
+  // u_c d_dp_d / N^2).
+  Eigen::Matrix3d h;
+  for (int c = 0; c < 3; ++c) {
+    const double ratio = u[c] / norm;
+    const double factor = (kBoxExponent - 1.0) * std::pow(ratio, kBoxExponent - 2.0) / b.half[c];
+    for (int d = 0; d < 3; ++d)
+      h(c, d) = factor * ((c == d ? 1.0 / (b.half[d] * norm) : 0.0) - ratio * d_dp[d] / norm);
+  }
+  return 0.5 * (h + h.transpose());
+}
+
 /// The posture NLP. Variables x_i = scale_i q_free(i).
 class PostureNlp : public NlpProblem {
  public:
@@ -318,6 +338,11 @@ class PostureNlp : public NlpProblem {
     for (int p : r_.floors) addRows(p, 1);
     for (const auto& b : r_.boxes) addRows(b.point, 1);
     q_ = r_.q_base;
+    before_.resize(static_cast<size_t>(nf) * nf);
+    for (int a = 0; a < nf; ++a) {
+      for (int b = 0; b < nf; ++b)
+        before_[a * nf + b] = m.isAncestorOrSelf(m.dofFrame(r_.free[a]), m.dofFrame(r_.free[b]));
+    }
   }
 
   int numVariables() const override { return static_cast<int>(r_.free.size()); }
@@ -434,6 +459,68 @@ class PostureNlp : public NlpProblem {
     }
   }
 
+  bool hasHessian() const override { return true; }
+
+  /// Dense lower triangle: with the effort measure every pair of free DOFs couples (the arms both
+  /// load the spine), and the problems are small.
+  void hessianPattern(std::vector<int>& rows, std::vector<int>& columns) const override {
+    rows.clear();
+    columns.clear();
+    for (int i = 0; i < numVariables(); ++i) {
+      for (int j = 0; j <= i; ++j) {
+        rows.push_back(i);
+        columns.push_back(j);
+      }
+    }
+  }
+
+  /// Exact second derivatives of the kinematic terms (from the point and angular Jacobians) and of
+  /// the joint measures; for effort the Gauss-Newton part 2 J_r^T J_r of the squared strength
+  /// ratios r, for potential energy differences of the gravity torques.
+  void hessianValues(const double* x, double sigma, const double* lambda,
+                     double* values) override {
+    update(x);
+    const int nf = numVariables();
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(nf, nf);
+    if (closest_) {
+      for (int i = 0; i < nf; ++i) {
+        if (r_.gamma[r_.free[i]] != 0.0) h(i, i) += 2.0 * sigma * kClosestRegularization;
+      }
+      for (const auto& t : r_.targets) {
+        const Eigen::Vector3d e = avatar_.pointPosition(state_, t.point) - t.position;
+        const Eigen::MatrixXd j = freeColumns(avatar_.pointJacobian(state_, t.point));
+        h += 2.0 * sigma * j.transpose() * j;
+        addPointCurvature(t.point, 2.0 * sigma * e, h);
+      }
+    } else {
+      addMeasureHessian(sigma * r_.objective_scale, h);
+    }
+    int row = 0;
+    if (!closest_) {
+      for (const auto& t : r_.targets) {
+        Eigen::Vector3d f = Eigen::Vector3d::Zero();
+        for (int c = 0; c < 3; ++c)
+          if (t.moves[c]) f[c] = lambda[row++];
+        addPointCurvature(t.point, f, h);
+      }
+    }
+    for (const auto& d : r_.directions) addDirectionCurvature(d, lambda[row++], h);
+    for (int p : r_.floors) addPointCurvature(p, Eigen::Vector3d(0.0, 0.0, lambda[row++]), h);
+    for (const auto& b : r_.boxes) {
+      const double l = lambda[row++];
+      const Eigen::Vector3d p = avatar_.pointPosition(state_, b.point);
+      Eigen::Vector3d dp;
+      boxNorm(p, b, &dp);
+      const Eigen::MatrixXd j = freeColumns(avatar_.pointJacobian(state_, b.point));
+      h += l * j.transpose() * boxNormHessian(p, b) * j;
+      addPointCurvature(b.point, l * dp, h);
+    }
+    size_t v = 0;
+    for (int i = 0; i < nf; ++i) {
+      for (int j = 0; j <= i; ++j) values[v++] = h(i, j) / (r_.scale[i] * r_.scale[j]);
+    }
+  }
+
   /// q (dim numDofs) of variables x.
   Eigen::VectorXd postureOf(const Eigen::VectorXd& x) const {
     Eigen::VectorXd q = r_.q_base;
@@ -452,6 +539,7 @@ class PostureNlp : public NlpProblem {
     measures_ = evaluateMeasures(state_, q_, needGravity() && !closest_);
     valid_ = true;
     gradient_valid_ = false;
+    gravity_derivatives_valid_ = false;
   }
 
   bool needGravity() const { return r_.weights.effort > 0.0 || r_.weights.potential > 0.0; }
@@ -505,15 +593,9 @@ class PostureNlp : public NlpProblem {
       g += w.potential * avatar_.inverseDynamics(state_, Eigen::VectorXd::Zero(q_.size()));
     }
     if (w.effort > 0.0) {
-      Eigen::VectorXd q = q_;
-      for (int k : r_.free) {
-        const double h = 1e-7 * std::max(1.0, std::abs(q_[k]));
-        q[k] = q_[k] + h;
-        avatar_.setQ(fd_state_, q);
-        const double e = evaluateMeasures(fd_state_, q, true).effort;
-        g[k] += w.effort * (e - measures_.effort) / h;
-        q[k] = q_[k];
-      }
+      gravityDerivatives();
+      const Eigen::VectorXd d_effort = 2.0 * ratio_jacobian_.transpose() * ratios_;
+      for (int i = 0; i < numVariables(); ++i) g[r_.free[i]] += w.effort * d_effort[i];
     }
     gradient_ = r_.objective_scale * g;
     gradient_valid_ = true;
@@ -523,6 +605,127 @@ class PostureNlp : public NlpProblem {
   Eigen::Vector3d axisG(const Resolved::Direction& d) const {
     const int frame = avatar_.model().points()[d.point].frame;
     return avatar_.framePose(state_, frame).linear() * d.axis_F;
+  }
+
+  /// The free DOFs' columns of a 3 x numDofs Jacobian.
+  Eigen::MatrixXd freeColumns(const Eigen::MatrixXd& jacobian) const {
+    return jacobian(Eigen::all, r_.free);
+  }
+
+  /// Whether free DOF a lies on the chain from the root to free DOF b (or is b).
+  bool before(int a, int b) const { return before_[a * numVariables() + b]; }
+
+  /// Free DOFs that move a point.
+  std::vector<int> movers(int point) const {
+    const models::AvatarModel& m = avatar_.model();
+    const int frame = m.points()[point].frame;
+    std::vector<int> out;
+    for (int i = 0; i < numVariables(); ++i) {
+      if (m.isAncestorOrSelf(m.dofFrame(r_.free[i]), frame)) out.push_back(i);
+    }
+    return out;
+  }
+
+  /// Adds sum_c f_c d^2 p_c / dq_a dq_b of a point p(q) to h. For DOF a on the chain to DOF b,
+  /// d J_b / d q_a = omega_a x J_b (J_b the point's Jacobian column of b, omega_a the joint axis of
+  /// a in ground, zero for a slider): turning joint a turns b's axis and the point's lever arm
+  /// alike. Every mobilizer here has qdot = u, so the columns are the q derivatives.
+  void addPointCurvature(int point, const Eigen::Vector3d& f, Eigen::MatrixXd& h) const {
+    if (f.isZero(0.0)) return;
+    const Eigen::MatrixXd j = avatar_.pointJacobian(state_, point);
+    const Eigen::MatrixXd w = avatar_.pointAngularJacobian(state_, point);
+    const std::vector<int> dofs = movers(point);
+    for (int a : dofs) {
+      const Eigen::Vector3d axis = w.col(r_.free[a]);
+      for (int b : dofs) {
+        if (!before(a, b)) continue;
+        const double value = f.dot(axis.cross(Eigen::Vector3d(j.col(r_.free[b]))));
+        h(a, b) += value;
+        if (a != b) h(b, a) += value;
+      }
+    }
+  }
+
+  /// Adds l d^2 (a_G . d) / dq_a dq_b of a direction row: d (omega_b x a_G) / dq_a = omega_a x
+  /// (omega_b x a_G) for a on the chain to b.
+  void addDirectionCurvature(const Resolved::Direction& d, double l, Eigen::MatrixXd& h) const {
+    if (l == 0.0) return;
+    const Eigen::Vector3d a_G = axisG(d);
+    const Eigen::MatrixXd w = avatar_.pointAngularJacobian(state_, d.point);
+    const std::vector<int> dofs = movers(d.point);
+    for (int a : dofs) {
+      for (int b : dofs) {
+        if (!before(a, b)) continue;
+        const Eigen::Vector3d wa = w.col(r_.free[a]), wb = w.col(r_.free[b]);
+        const double value = l * d.direction_G.dot(wa.cross(wb.cross(a_G)));
+        h(a, b) += value;
+        if (a != b) h(b, a) += value;
+      }
+    }
+  }
+
+  /// Adds factor x the weighted measure's Hessian with respect to the free q.
+  void addMeasureHessian(double factor, Eigen::MatrixXd& h) {
+    const models::AvatarModel& m = avatar_.model();
+    const MeasureWeights& w = r_.weights;
+    for (int i = 0; i < numVariables(); ++i) {
+      const int k = r_.free[i];
+      if (r_.gamma[k] == 0.0) continue;
+      const models::DhFrame& f = m.dof(k);
+      double d = 0.0, dd_disp = 0.0, dd_disc = 0.0;
+      jointDisplacementTerm(q_[k], r_.neutral[k], 1.0, &d, &dd_disp);
+      discomfortTerm(q_[k], {f.lower, f.upper, r_.neutral[k]}, r_.gamma[k], &d, &dd_disc);
+      h(i, i) += factor * (w.displacement * dd_disp + w.discomfort * dd_disc);
+    }
+    if (!needGravity()) return;
+    gravityDerivatives();
+    if (w.potential > 0.0) {
+      const Eigen::MatrixXd dg = gravity_jacobian_(r_.free, Eigen::all);
+      h += factor * w.potential * 0.5 * (dg + dg.transpose());
+    }
+    if (w.effort > 0.0) h += factor * w.effort * 2.0 * ratio_jacobian_.transpose() * ratio_jacobian_;
+  }
+
+  /// The strength ratios r_k = tau_g,k / S_k of the actuated DOFs at a posture realized in state.
+  Eigen::VectorXd strengthRatios(const SimTK::State& state, const Eigen::VectorXd& q,
+                                 Eigen::VectorXd& gravity_torque) const {
+    gravity_torque = avatar_.inverseDynamics(state, Eigen::VectorXd::Zero(q.size()));
+    Eigen::VectorXd ratio(r_.actuated.size());
+    for (size_t a = 0; a < r_.actuated.size(); ++a) {
+      const int k = r_.actuated[a];
+      ratio[a] = gravity_torque[k] / torqueStrength(*strength_, k, q[k], gravity_torque[k]);
+    }
+    return ratio;
+  }
+
+  /// Forward differences over the free DOFs of the gravity torques (numDofs x free) and, with
+  /// effort weighted, of the strength ratios (actuated x free), at the current posture.
+  void gravityDerivatives() {
+    if (gravity_derivatives_valid_) return;
+    const int nf = numVariables();
+    Eigen::VectorXd g0, g1;
+    const bool effort = r_.weights.effort > 0.0;
+    if (effort)
+      ratios_ = strengthRatios(state_, q_, g0);
+    else
+      g0 = avatar_.inverseDynamics(state_, Eigen::VectorXd::Zero(q_.size()));
+    gravity_jacobian_.resize(q_.size(), nf);
+    ratio_jacobian_.resize(r_.actuated.size(), nf);
+    Eigen::VectorXd q = q_;
+    for (int i = 0; i < nf; ++i) {
+      const int k = r_.free[i];
+      const double step = 1e-7 * std::max(1.0, std::abs(q_[k]));
+      q[k] = q_[k] + step;
+      avatar_.setQ(fd_state_, q);
+      if (effort) {
+        ratio_jacobian_.col(i) = (strengthRatios(fd_state_, q, g1) - ratios_) / step;
+      } else {
+        g1 = avatar_.inverseDynamics(fd_state_, Eigen::VectorXd::Zero(q.size()));
+      }
+      gravity_jacobian_.col(i) = (g1 - g0) / step;
+      q[k] = q_[k];
+    }
+    gravity_derivatives_valid_ = true;
   }
 
   const AvatarSystem& avatar_;
@@ -535,9 +738,12 @@ class PostureNlp : public NlpProblem {
   int m_ = 0;
   std::vector<int> rows_, cols_;
   Eigen::VectorXd q_;
-  bool valid_ = false, gradient_valid_ = false;
+  bool valid_ = false, gradient_valid_ = false, gravity_derivatives_valid_ = false;
   MeasureValues measures_;
   Eigen::VectorXd gradient_, tau_;
+  std::vector<char> before_;  ///< before(a, b) for free DOFs, row-major
+  Eigen::VectorXd ratios_;
+  Eigen::MatrixXd gravity_jacobian_, ratio_jacobian_;
 };
 
 /// An NLP that owns its states (for makePostureNlp).
@@ -562,6 +768,13 @@ class OwningPostureNlp : public NlpProblem {
     nlp_.jacobianPattern(r, c);
   }
   void jacobianValues(const double* x, double* v) override { nlp_.jacobianValues(x, v); }
+  bool hasHessian() const override { return nlp_.hasHessian(); }
+  void hessianPattern(std::vector<int>& r, std::vector<int>& c) const override {
+    nlp_.hessianPattern(r, c);
+  }
+  void hessianValues(const double* x, double sigma, const double* lambda, double* v) override {
+    nlp_.hessianValues(x, sigma, lambda, v);
+  }
 
  private:
   SimTK::State state_, fd_state_;
@@ -820,6 +1033,10 @@ PostureSolution PosturePredictor::solve(const PostureProblem& problem,
   options.max_iterations = r.max_iterations;
   options.tolerance = 1e-8;
   options.constraint_tolerance = 1e-9;
+  // The variables and the objective are scaled by the measure's curvature (resolve()); Ipopt's
+  // own gradient-based scaling on top of it would shrink the objective by the clavicles' 1e8
+  // discomfort weight far from neutral and stop short of the minimum (1e-5 rad off).
+  options.extra["nlp_scaling_method"] = "none";
 
   int iterations = 0;
   auto run = [&](const Eigen::VectorXd& q0, bool closest, Eigen::VectorXd& q_out,
@@ -863,6 +1080,18 @@ PostureSolution PosturePredictor::solve(const PostureProblem& problem,
     for (const auto& t : p.targets) d += t.residual_m * t.residual_m;
     return d;
   };
+  if (warm_start.size() > 0) {
+    // From a nearby posture (the last one, a neighbour in a zone) Newton steps with the exact
+    // Hessian land on the targets in a few iterations; the closest-posture search below is kept
+    // for targets that this does not reach.
+    Eigen::VectorXd q1;
+    const IpoptResult r1 = run(start, false, q1, std::min(kWarmStartIterations, r.max_iterations));
+    PostureSolution s1 = evaluate(problem, q1);
+    if (r1.success && s1.status == PostureStatus::Reached) {
+      s1.solver_status = r1.status;
+      return finish(s1);
+    }
+  }
   PostureSolution s;
   bool touches = false;
   unsigned seed = 2654435761u;

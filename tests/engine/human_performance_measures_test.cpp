@@ -61,6 +61,22 @@ TEST(HumanPerformanceMeasures, DiscomfortDerivativeMatchesCentralDifferences) {
   }
 }
 
+TEST(HumanPerformanceMeasures, SecondDerivativesMatchDifferencesOfTheFirst) {
+  for (double q : {0.02, 0.2, 0.3, 1.0, 1.7, 2.4, 2.58}) {
+    const double h = 1e-6;
+    double second = 0.0, plus = 0.0, minus = 0.0, unused = 0.0;
+    discomfortTerm(q, kElbow, 1e8, &unused, &second);
+    discomfortTerm(q + h, kElbow, 1e8, &plus);
+    discomfortTerm(q - h, kElbow, 1e8, &minus);
+    const double numeric = (plus - minus) / (2.0 * h);
+    EXPECT_NEAR(second, numeric, 1e-5 * std::max(1.0, std::abs(numeric))) << "q = " << q;
+    jointDisplacementTerm(q, kElbow.neutral, 3.0, &unused, &second);
+    jointDisplacementTerm(q + h, kElbow.neutral, 3.0, &plus);
+    jointDisplacementTerm(q - h, kElbow.neutral, 3.0, &minus);
+    EXPECT_NEAR(second, (plus - minus) / (2.0 * h), 1e-6) << "q = " << q;
+  }
+}
+
 TEST(HumanPerformanceMeasures, PublishedWeightsMoveDistalJointsFirst) {
   EXPECT_EQ(discomfortWeight("spine2_flexion"), 1e4);
   EXPECT_EQ(discomfortWeight("clavicle_elevation_r"), 1e8);

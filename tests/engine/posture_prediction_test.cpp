@@ -9,6 +9,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
+
 #include "engine/posture_prediction.h"
 #include "models/joint_strength.h"
 #include "tests/engine/builtin_avatars.h"
@@ -252,6 +254,96 @@ TEST(PosturePrediction, GradientsMatchFiniteDifferences) {
     auto effort = makePostureNlp(avatar, &strength, p, q, closest);
     checkDerivatives(*effort, x, 1e-5);
   }
+}
+
+/// The Hessian of the Lagrangian sigma f + lambda^T g (pattern: lower triangle) as a full matrix.
+Eigen::MatrixXd hessianOf(NlpProblem& nlp, const Eigen::VectorXd& x, double sigma,
+                          const Eigen::VectorXd& lambda) {
+  std::vector<int> rows, cols;
+  nlp.hessianPattern(rows, cols);
+  std::vector<double> values(rows.size());
+  nlp.hessianValues(x.data(), sigma, lambda.data(), values.data());
+  const int n = nlp.numVariables();
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_GE(rows[k], cols[k]);
+    h(rows[k], cols[k]) += values[k];
+    if (rows[k] != cols[k]) h(cols[k], rows[k]) += values[k];
+  }
+  return h;
+}
+
+/// Central differences of sigma grad f + J^T lambda, symmetrized.
+Eigen::MatrixXd lagrangianHessianByDifferences(NlpProblem& nlp, const Eigen::VectorXd& x,
+                                               double sigma, const Eigen::VectorXd& lambda) {
+  const int n = nlp.numVariables();
+  std::vector<int> rows, cols;
+  nlp.jacobianPattern(rows, cols);
+  auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
+    Eigen::VectorXd g(n);
+    nlp.objectiveGradient(at.data(), g.data());
+    g *= sigma;
+    std::vector<double> values(rows.size());
+    nlp.jacobianValues(at.data(), values.data());
+    for (size_t k = 0; k < rows.size(); ++k) g[cols[k]] += lambda[rows[k]] * values[k];
+    return g;
+  };
+  Eigen::MatrixXd h(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double step = 1e-5;
+    Eigen::VectorXd xp = x, xm = x;
+    xp[i] += step;
+    xm[i] -= step;
+    h.col(i) = (lagrangianGradient(xp) - lagrangianGradient(xm)) / (2 * step);
+  }
+  return 0.5 * (h + h.transpose());
+}
+
+TEST(PosturePrediction, HessianMatchesDifferencesOfGradientAndJacobian) {
+  const AvatarSystem& avatar = test::builtinSystem(false, Conversion::Merged);
+  const models::AvatarModel& m = avatar.model();
+  const models::JointStrength strength(m);
+  std::mt19937 rng(5);
+  const Eigen::VectorXd q = randomPosture(avatar, rng);
+  PostureProblem p = standing(m);
+  p.targets = {{"fingertip_r", Eigen::Vector3d(0.4, -0.3, 1.2)},
+               {"grip_l", Eigen::Vector3d(0.3, 0.3, 1.0)}};
+  p.directions = {{"palm_r", Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(1, 0, 0), 0.3}};
+  p.above_floor = {"fingertip_l"};
+  // A box the elbow and wrist lie near, so that the superquadric's curvature is not negligible.
+  SimTK::State state = avatar.makeState();
+  avatar.setQ(state, q);
+  const Eigen::Vector3d wrist = avatar.pointPosition(state, m.findPoint("wrist_r"));
+  p.obstacles = {{"panel", wrist - Eigen::Vector3d(0.1, 0.05, 0.1),
+                  wrist + Eigen::Vector3d(0.05, 0.1, 0.05), {"elbow_r", "wrist_r"}}};
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (bool closest : {false, true}) {
+    p.weights = {1.0, 1.0, 0.0, 0.01};  // displacement, discomfort, potential energy
+    auto nlp = makePostureNlp(avatar, &strength, p, q, closest);
+    ASSERT_TRUE(nlp->hasHessian());
+    Eigen::VectorXd x(nlp->numVariables());
+    nlp->initialGuess(x);
+    Eigen::VectorXd lambda(nlp->numConstraints());
+    for (int j = 0; j < lambda.size(); ++j) lambda[j] = normal(rng);
+    for (double sigma : {0.0, 1.0}) {
+      const Eigen::MatrixXd given = hessianOf(*nlp, x, sigma, lambda);
+      const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*nlp, x, sigma, lambda);
+      const double scale = std::max(1.0, numeric.cwiseAbs().maxCoeff());
+      EXPECT_LT((given - numeric).cwiseAbs().maxCoeff(), 1e-5 * scale)
+          << (closest ? "closest" : "measure") << ", sigma " << sigma << ": largest entry "
+          << scale;
+    }
+  }
+  // Effort: the Gauss-Newton part of the squared strength ratios, positive semidefinite.
+  p.weights = {0.0, 0.0, 1.0, 0.0};
+  auto effort = makePostureNlp(avatar, &strength, p, q, false);
+  Eigen::VectorXd x(effort->numVariables());
+  effort->initialGuess(x);
+  const Eigen::MatrixXd h =
+      hessianOf(*effort, x, 1.0, Eigen::VectorXd::Zero(effort->numConstraints()));
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(h);
+  EXPECT_GT(eigen.eigenvalues().maxCoeff(), 0.0);
+  EXPECT_GT(eigen.eigenvalues().minCoeff(), -1e-9 * eigen.eigenvalues().maxCoeff());
 }
 
 TEST(PosturePrediction, BadInputNamesTheField) {
