@@ -10,6 +10,7 @@
 #include <random>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "engine/posture_prediction.h"
 #include "models/joint_strength.h"
@@ -117,6 +118,69 @@ TEST(PosturePrediction, AvatarReachesATargetWithinLimits) {
   // Arms carried against gravity: shoulder flexion torque is a positive share of its strength.
   EXPECT_GT(s.gravity_torque_pct[m.dofIndex("shoulder_flexion_r")], 0.0);
   EXPECT_TRUE(std::isfinite(s.effort));
+}
+
+/// A floor, an obstacle box and a palm direction that the unconstrained posture violates: each
+/// holds at the prediction and binds (the posture lies on it and costs more discomfort), and the
+/// target is still reached.
+TEST(PosturePrediction, FloorObstacleAndDirectionHoldAndBind) {
+  const AvatarSystem& avatar = test::builtinSystem(false, Conversion::Merged);
+  const models::AvatarModel& m = avatar.model();
+  PosturePredictor predictor(avatar);
+  SimTK::State state = avatar.makeState();
+  PostureProblem p = standing(m);
+  p.targets = {{"fingertip_r", avatar.pointPosition(state, "shoulder_r") +
+                                   Eigen::Vector3d(0.45, -0.1, -0.05)}};
+  const PostureSolution free = predictor.solve(p);
+  ASSERT_EQ(free.status, PostureStatus::Reached) << free.solver_status;
+  avatar.setQ(state, free.q);
+  const Eigen::Vector3d elbow = avatar.pointPosition(state, "elbow_r");
+  auto check = [&](const PostureProblem& constrained, const std::string& what) {
+    const PostureSolution s = predictor.solve(constrained);
+    EXPECT_EQ(s.status, PostureStatus::Reached) << what << ": " << s.solver_status;
+    EXPECT_LT(s.targets[0].residual_m, 1e-6) << what;
+    EXPECT_GT(s.discomfort, free.discomfort) << what;
+    avatar.setQ(state, s.q);
+    return s;
+  };
+  {
+    PostureProblem floor = p;
+    floor.above_floor = {"elbow_r"};
+    floor.floor_z_m = elbow.z() + 0.05;
+    check(floor, "floor");
+    const double z = avatar.pointPosition(state, "elbow_r").z();
+    EXPECT_GE(z, floor.floor_z_m - 1e-6);
+    EXPECT_LT(z, floor.floor_z_m + 1e-4);  // on the floor: the constraint binds
+  }
+  {
+    PostureProblem box = p;
+    box.obstacles = {{"box", elbow - Eigen::Vector3d::Constant(0.04),
+                      elbow + Eigen::Vector3d::Constant(0.04), {"elbow_r"}}};
+    check(box, "obstacle");
+    const Eigen::Vector3d e = avatar.pointPosition(state, "elbow_r");
+    const Eigen::Vector3d lower = box.obstacles[0].lower_G_m, upper = box.obstacles[0].upper_G_m;
+    EXPECT_FALSE((e.array() > lower.array()).all() && (e.array() < upper.array()).all())
+        << "the elbow " << e.transpose() << " lies inside the box";
+    // On the circumscribing superquadric: within 8% of the half width beyond a face.
+    const Eigen::Vector3d u = (e - 0.5 * (lower + upper)) / 0.04;
+    EXPECT_LT(u.cwiseAbs().maxCoeff(), 1.08);
+  }
+  {
+    PostureProblem palm = p;
+    const int palm_frame = m.points()[m.findPoint("palm_r")].frame;
+    avatar.setQ(state, free.q);
+    const Eigen::Vector3d normal_free =
+        avatar.framePose(state, palm_frame).linear() * Eigen::Vector3d(0, -1, 0);
+    // 60 deg away from where the free posture's palm faces, about the vertical.
+    const Eigen::Vector3d wanted =
+        Eigen::AngleAxisd(M_PI / 3, Eigen::Vector3d::UnitZ()) * normal_free;
+    palm.directions = {{"palm_r", Eigen::Vector3d(0, -1, 0), wanted, 0.2}};
+    const PostureSolution s = check(palm, "direction");
+    ASSERT_EQ(s.directions.size(), 1u);
+    EXPECT_TRUE(s.directions[0].reached);
+    EXPECT_LE(s.directions[0].angle_rad, 0.2 + 1e-6);
+    EXPECT_GT(s.directions[0].angle_rad, 0.2 - 1e-4);  // at the edge of the cone: it binds
+  }
 }
 
 TEST(PosturePrediction, NeutralHasZeroDisplacementAndTheLowestDiscomfort) {
