@@ -4,14 +4,19 @@
 // Jacobians, direction targets inequality constraints from the body's angular-velocity Jacobian,
 // floors and obstacle boxes inequality constraints. Gradients: exact for displacement, discomfort,
 // potential energy (its gradient is the gravity torque vector from inverse dynamics) and the
-// constraints; forward differences of the gravity torques for effort.
+// constraints; forward differences of the gravity torques for effort. Ipopt gets the Hessian of the
+// Lagrangian: the constraints' kinematic curvature exactly from the point and angular Jacobians
+// (for DOF a on the chain to DOF b, d J_b / d q_a = omega_a x J_b), the joint measures' closed-form
+// second derivatives, differences of the gravity torques for potential energy and the Gauss-Newton
+// part for effort.
 //
-// The closest posture comes first: projected damped least squares (Levenberg-Marquardt) on the
-// summed squared distance to the targets within the joint limits, regularized by 1e-4 of the joint
-// displacement and then without it. If it touches every target, Ipopt minimizes the measure under
-// the target constraints from the warm start; otherwise the solution says Unreachable with the
-// closest posture and each residual (with direction, floor or obstacle constraints, Ipopt polishes
-// that closest posture under them).
+// From a warm start Ipopt minimizes the measure under the constraints directly (at most 30
+// iterations). Otherwise, or when that does not reach every target, the closest posture comes
+// first: projected damped least squares (Levenberg-Marquardt) on the summed squared distance to the
+// targets within the joint limits, regularized by 1e-4 of the joint displacement and then without
+// it. If it touches every target, Ipopt minimizes the measure under the target constraints from the
+// warm start; otherwise the solution says Unreachable with the closest posture and each residual
+// (with direction, floor or obstacle constraints, Ipopt polishes that closest posture under them).
 //
 // The avatar's force elements must be gravity only (no passive forces, no contact) so that the
 // gravity torques are those of the posture.
