@@ -33,6 +33,12 @@ constexpr double kSkinBloodFlowConstriction = 0.5;
 constexpr double kShiveringGain_W_m2K2 = 19.4;
 /// Skin diffusion at zero regulatory sweating, fraction of E_max (Gagge et al. 1986).
 constexpr double kDiffusionWettedness = 0.06;
+/// Gagge et al. 1986 regulatory sweating: REGSW = 170 g/(m^2 h K) x warm body x exp(warm skin /
+/// 10.7 K), at most 500 g/(m^2 h); the body temperature is 0.1 skin + 0.9 core, its set point the
+/// same mix of the two set points.
+constexpr double kSweatDrive_g_m2hK = 170.0;
+constexpr double kSweatSkinScale_K = 10.7;
+constexpr double kMaxRegulatorySweat_g_m2h = 500.0;
 /// Decay time of the VO2max-overload counter below VO2max, s.
 constexpr double kOverloadDecay_s = 60.0;
 }  // namespace
@@ -173,11 +179,19 @@ PhysiologyRates PhysiologyModel::evaluate(double t_s, const double* y, double* y
   r.body_mass_loss_pct = waterDeficit_L(y) / mass_kg_ * 100.0;
   const double mass_loss_pct = std::max(r.body_mass_loss_pct, 0.0);
 
-  // Thermoregulatory controls (Gagge et al. 1986), the vasodilation threshold raised by
-  // dehydration.
-  const double vasodilation_threshold_C =
-      core_set_point_C_ + options_.threshold_per_mass_loss_C_pct * mass_loss_pct;
+  // Thermoregulatory controls (Gagge et al. 1986), the thresholds of vasodilation and sweating
+  // raised by dehydration.
+  const double dehydration_shift_C = options_.threshold_per_mass_loss_C_pct * mass_loss_pct;
+  const double vasodilation_threshold_C = core_set_point_C_ + dehydration_shift_C;
   const double warm_core = std::max(core - vasodilation_threshold_C, 0.0);
+  const double body = kSkinMassFraction * skin + (1.0 - kSkinMassFraction) * core;
+  const double body_set_point_C =
+      kSkinMassFraction * kSkinSetPoint_C + (1.0 - kSkinMassFraction) * vasodilation_threshold_C;
+  const double warm_body = std::max(body - body_set_point_C, 0.0);
+  const double warm_skin = std::max(skin - kSkinSetPoint_C, 0.0);
+  const double regulatory_sweat_g_m2_h =
+      std::min(sweat_gain_ * kSweatDrive_g_m2hK * warm_body * std::exp(warm_skin / kSweatSkinScale_K),
+               kMaxRegulatorySweat_g_m2h);
   const double cold_core = std::max(core_set_point_C_ - core, 0.0);
   const double cold_skin = std::max(kSkinSetPoint_C - skin, 0.0);
   r.shivering_W = kShiveringGain_W_m2K2 * cold_skin * cold_core * a;
@@ -213,18 +227,22 @@ PhysiologyRates PhysiologyModel::evaluate(double t_s, const double* y, double* y
                               in.evaporative_resistance_m2kPa_W,
                           0.0);
   r.e_req_W_m2 = m - w - dry - c_res - e_res;
-  const double e_diffusion = kDiffusionWettedness * r.e_max_W_m2;
-  const double e_skin = std::clamp(r.e_req_W_m2, e_diffusion, r.e_max_W_m2);
+  // Evaporation from the skin (Gagge et al. 1986): the regulatory sweat evaporates up to E_max
+  // (the rest drips), and the wettedness w = 0.06 + 0.94 E_rsw / E_max <= 1 adds diffusion.
+  const double e_regulatory = regulatory_sweat_g_m2_h * kLatentHeat_J_g / 3600.0;
+  const double sweat_wetted = r.e_max_W_m2 > 0.0 ? std::min(e_regulatory / r.e_max_W_m2, 1.0) : 0.0;
+  const double e_skin =
+      (kDiffusionWettedness + (1.0 - kDiffusionWettedness) * sweat_wetted) * r.e_max_W_m2;
 
-  // Sweat: the Gonzalez et al. 2009 piecewise fit, bounded above by the Shapiro relation so that
-  // it falls continuously to zero with E_req (the fit's intercept alone would sweat without a
-  // heat load), times the acclimatization gain, and at least what the evaporated sweat needs.
+  // Sweat lost: the regulatory sweat, or the Gonzalez et al. 2009 piecewise fit where it is larger
+  // (bounded above by the Shapiro relation so that it falls continuously to zero with E_req; the
+  // fit's intercept alone would sweat without a heat load), times the acclimatization gain.
+  r.sweat_rate_g_m2_h = regulatory_sweat_g_m2_h;
   if (r.e_req_W_m2 > 0.0) {
     double fit = piecewiseSweatRate_g_m2_h(r.e_req_W_m2, r.e_max_W_m2, in.air_temp_C);
     if (r.e_max_W_m2 > 0.0)
       fit = std::min(fit, shapiroSweatRate_g_m2_h(r.e_req_W_m2, r.e_max_W_m2));
-    const double evaporated_g_m2_h = (e_skin - e_diffusion) * 3600.0 / kLatentHeat_J_g;
-    r.sweat_rate_g_m2_h = std::max({sweat_gain_ * fit, evaporated_g_m2_h, 0.0});
+    r.sweat_rate_g_m2_h = std::max(r.sweat_rate_g_m2_h, sweat_gain_ * fit);
   }
   r.sweat_L_s = r.sweat_rate_g_m2_h * a / 3600.0 / 1000.0;
   r.respiratory_water_L_s = std::max(e_res, 0.0) * a / kLatentHeat_J_g / 1000.0;

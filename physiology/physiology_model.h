@@ -39,8 +39,8 @@ struct PhysiologyOptions {
   double mass_loss_limit_pct = 2.0;
   double hr_max_margin_bpm = 1.0;
   double vo2max_overload_limit_s = 120.0;
-  /// Dehydration raises the core-temperature threshold of skin vasodilation, C per % body mass
-  /// lost: hypohydration delays the sweating and vasodilation responses (Montain, Latzka & Sawka
+  /// Dehydration raises the core-temperature thresholds of skin vasodilation and sweating, C per %
+  /// body mass lost: hypohydration delays the sweating and vasodilation responses (Montain, Latzka & Sawka
   /// 1995, J Appl Physiol 79:1434) and raises core temperature by 0.1-0.25 C per 1 % of body mass
   /// lost (Sawka et al. 2001; about 0.1 C per 1 % in Montain & Coyle 1992, J Appl Physiol 73:1340).
   /// Since the threshold sets the core temperature of a compensable heat balance, the core rises by

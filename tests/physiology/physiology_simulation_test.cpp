@@ -198,7 +198,9 @@ TEST(PhysiologySimulation, WaterBalanceClosesOver24HoursWithDrinking) {
     s.drinks.push_back({3600.0 * h + 1800.0, 0.4});
   }
   s.duration_s = 24 * 3600.0;
-  const PhysiologyResult r = simulatePhysiology(s);
+  SimulationOptions o;
+  o.output_interval_s = 60.0;  // for the quadrature of the sweat rate below
+  const PhysiologyResult r = simulatePhysiology(s, o);
   double worst = 0.0;
   double sweat_integral_L = 0.0;
   for (size_t i = 0; i < r.samples.size(); ++i) {
@@ -213,7 +215,7 @@ TEST(PhysiologySimulation, WaterBalanceClosesOver24HoursWithDrinking) {
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(r.samples.back().drunk_L, 24 * 0.4, 1e-12);
   EXPECT_GT(r.samples.back().sweat_L, 1.0);
-  // Trapezoid over 30 min segments of a piecewise-smooth rate: a loose cross-check.
+  // Trapezoid over 1 min samples of a piecewise-smooth rate: a loose cross-check.
   EXPECT_NEAR(sweat_integral_L, r.samples.back().sweat_L, 0.05 * r.samples.back().sweat_L);
 }
 
@@ -363,6 +365,41 @@ TEST(PhysiologySimulation, HotMarchExampleMatchesPandolf) {
   EXPECT_LT(end.core_temp_C, 39.5);
 }
 
+TEST(PhysiologySimulation, CompensableWorkSettlesAtTheIso7933EquilibriumCoreTemperature) {
+  // Steady work in a cool room (20 C, 40 % RH, the march's clothing): sweating keeps up, and the
+  // core settles where the sweat drive matches the heat load. ISO 7933 (Predicted Heat Strain)
+  // puts that equilibrium at 36.6 + 0.0036 M (M in W/m^2, Nielsen's "prescriptive zone"); the
+  // spread between people is about 0.3 C.
+  double previous_C = 0.0;
+  for (double metabolic_W : {300.0, 400.0, 500.0}) {
+    Scenario s = hotMarchScenario();
+    s.environment.air_temp_C = 20.0;
+    s.environment.relative_humidity_pct = 40.0;
+    s.demand = {DemandSample{}};
+    s.demand[0].kind = DemandKind::MetabolicRate;
+    s.demand[0].metabolic_rate_W = metabolic_W;
+    s.drinks.clear();
+    s.duration_s = 3 * 3600.0;
+    SimulationOptions o;
+    o.model.threshold_per_mass_loss_C_pct = 0.0;  // the heat balance alone
+    o.output_interval_s = 60.0;
+    const PhysiologyResult r = simulatePhysiology(s, o);
+    const double area_m2 = 0.007184 * std::pow(s.person.mass_kg, 0.425) *
+                           std::pow(100.0 * s.person.stature_m, 0.725);  // DuBois
+    const double iso_C = 36.6 + 0.0036 * metabolic_W / area_m2;
+    const TimelineSample& end = r.samples.back();
+    EXPECT_NEAR(end.core_temp_C, iso_C, 0.3) << metabolic_W << " W";
+    // Settled: the last half hour moves the core by less than 0.05 C.
+    const TimelineSample* half_hour_before = nullptr;
+    for (const TimelineSample& t : r.samples)
+      if (t.t_s <= s.duration_s - 1800.0) half_hour_before = &t;
+    ASSERT_NE(half_hour_before, nullptr);
+    EXPECT_LT(std::abs(end.core_temp_C - half_hour_before->core_temp_C), 0.05) << metabolic_W;
+    EXPECT_GT(end.core_temp_C, previous_C + 0.1);
+    previous_C = end.core_temp_C;
+  }
+}
+
 TEST(PhysiologySimulation, DehydrationRaisesCoreTemperatureAtTheSawkaRate) {
   // Compensable heat (400 W in 30 C, 40 % RH): the core settles near the vasodilation threshold,
   // so 1 % more body mass lost should add 0.1-0.25 C (Sawka et al. 2001).
@@ -499,9 +536,13 @@ TEST(PhysiologySimulation, OutputGridOnlyAddsSamples) {
   EXPECT_EQ(with.samples.size(), 4u * 60u + 1u);
   for (size_t i = 1; i < with.samples.size(); ++i)
     EXPECT_DOUBLE_EQ(with.samples[i].t_s, 60.0 * i) << i;
-  // The same CVODE steps; the interpolated outputs leave the state alone up to rounding.
-  EXPECT_EQ(with.steps, without.steps);
-  EXPECT_NEAR(with.samples.back().core_temp_C, without.samples.back().core_temp_C, 1e-6);
+  // The interpolated outputs leave the solution alone far inside CVODE's tolerances (they may
+  // change its step sequence slightly: CVODE returns at every output time).
+  const TimelineSample& a = with.samples.back();
+  const TimelineSample& b = without.samples.back();
+  EXPECT_NEAR(a.core_temp_C, b.core_temp_C, 1e-6);
+  EXPECT_NEAR(a.hr_bpm, b.hr_bpm, 1e-5);
+  EXPECT_NEAR(a.sweat_L, b.sweat_L, 1e-6);
   gridded.output_interval_s = -1.0;
   EXPECT_THROW(simulatePhysiology(s, gridded), std::invalid_argument);
 }
