@@ -153,8 +153,8 @@ demand:
   - {time_s: 0, kind: walking, speed_m_s: 1.34, target_load: {shoulder: 0.5}}
   - {time_s: 1800, kind: walking, speed_m_s: 1.5}
 drinks:
-  - {time_s: 1200, volume_L: 0.3}
-  - {time_s: 2400, volume_L: 0.3}
+  - {time_s: 1200, volume_L: 0.15}
+  - {time_s: 2400, volume_L: 0.15}
 duration_s: 3600
 )";
 }
