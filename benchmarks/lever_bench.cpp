@@ -2,7 +2,9 @@
 // Hermite-Simpson intervals from the default guess: time to solution, iterations, and where the
 // time goes (our function and Jacobian callbacks vs Ipopt's own work, mostly its linear algebra);
 // and the cost of one node's evaluation at 30 and 55 free DOFs. DHSIM_BENCH_LEVER_INTERVALS and
-// DHSIM_BENCH_MAX_ITERATIONS change the mesh and the iteration limit of the solve (for profiling).
+// DHSIM_BENCH_MAX_ITERATIONS change the mesh and the iteration limit of the solve (for profiling);
+// DHSIM_BENCH_EXACT_HESSIAN=1 gives Ipopt the Hessian of the Lagrangian instead of its
+// limited-memory approximation.
 
 #include <benchmark/benchmark.h>
 
@@ -11,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "engine/collocation.h"
 #include "engine/ipopt_solver.h"
@@ -58,8 +61,17 @@ class TimedNlp : public dhsim::engine::NlpProblem {
     jacobian_s += seconds(t0);
     ++jacobian_calls;
   }
+  bool hasHessian() const override { return inner_.hasHessian(); }
+  void hessianPattern(std::vector<int>& rows, std::vector<int>& cols) const override {
+    inner_.hessianPattern(rows, cols);
+  }
+  void hessianValues(const double* x, double sigma, const double* lambda, double* v) override {
+    const auto t0 = Clock::now();
+    inner_.hessianValues(x, sigma, lambda, v);
+    hessian_s += seconds(t0);
+  }
 
-  double objective_s = 0.0, constraints_s = 0.0, jacobian_s = 0.0;
+  double objective_s = 0.0, constraints_s = 0.0, jacobian_s = 0.0, hessian_s = 0.0;
   int constraint_calls = 0, jacobian_calls = 0;
 
  private:
@@ -87,14 +99,18 @@ void LeverPullHermiteSimpson(benchmark::State& bm) {
   options.ipopt.extra = sc.ipopt_options;
   options.threads = sc.threads;
   options.central_differences = sc.central_differences;
+  options.exact_hessian = sc.exact_hessian;
   if (const char* limit = std::getenv("DHSIM_BENCH_MAX_ITERATIONS"))
     options.ipopt.max_iterations = std::atoi(limit);
   if (const char* n = std::getenv("DHSIM_BENCH_LEVER_INTERVALS")) setup = leverSetup(std::atoi(n));
+  if (const char* exact = std::getenv("DHSIM_BENCH_EXACT_HESSIAN"))
+    options.exact_hessian = std::string(exact) == "1";
   for (auto _ : bm) {
     auto nlp = dhsim::engine::makeCollocationNlp(*setup.avatar, setup.problem, options);
     TimedNlp timed(*nlp);
     const dhsim::engine::IpoptResult r = dhsim::engine::solveWithIpopt(timed, options.ipopt);
-    const double ours = timed.objective_s + timed.constraints_s + timed.jacobian_s;
+    const double ours =
+        timed.objective_s + timed.constraints_s + timed.jacobian_s + timed.hessian_s;
     bm.counters["solved"] = r.success ? 1 : 0;
     bm.counters["iterations"] = r.iterations;
     bm.counters["solve_s"] = r.wall_s;
@@ -102,17 +118,18 @@ void LeverPullHermiteSimpson(benchmark::State& bm) {
     bm.counters["constraints_s"] = timed.constraints_s;
     bm.counters["jacobian_s"] = timed.jacobian_s;
     bm.counters["jacobian_calls"] = timed.jacobian_calls;
+    bm.counters["hessian_s"] = timed.hessian_s;
     bm.counters["ipopt_own_s"] = r.wall_s - ours;
     bm.counters["ms_per_iteration"] = 1e3 * r.wall_s / std::max(1, r.iterations);
     bm.counters["variables"] = nlp->numVariables();
     bm.counters["constraints"] = nlp->numConstraints();
     std::fprintf(stderr,
                  "lever %d intervals: %s after %d iterations in %.2f s; callbacks %.2f s "
-                 "(constraints %.2f s in %d calls, Jacobian %.2f s in %d calls, objective %.3f "
-                 "s), Ipopt's own %.2f s\n",
+                 "(constraints %.2f s in %d calls, Jacobian %.2f s in %d calls, Hessian %.2f s, "
+                 "objective %.3f s), Ipopt's own %.2f s\n",
                  setup.problem.intervals, r.status.c_str(), r.iterations, r.wall_s, ours,
                  timed.constraints_s, timed.constraint_calls, timed.jacobian_s,
-                 timed.jacobian_calls, timed.objective_s, r.wall_s - ours);
+                 timed.jacobian_calls, timed.hessian_s, timed.objective_s, r.wall_s - ours);
     if (!r.success) bm.SkipWithError(r.status.c_str());
   }
 }

@@ -574,6 +574,31 @@ Eigen::MatrixXd AvatarSystem::pointAngularJacobian(const SimTK::State& state, in
   return j;
 }
 
+Eigen::MatrixXd AvatarSystem::pointPositionCurvature(const SimTK::State& state, int point,
+                                                     const Eigen::Vector3d& f_G) const {
+  const int n = numDofs();
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);
+  if (f_G.isZero(0.0)) return h;
+  const Eigen::MatrixXd j = pointJacobian(state, point);
+  const Eigen::MatrixXd w = pointAngularJacobian(state, point);
+  const int frame = model_->points().at(point).frame;
+  std::vector<int> chain;  // the DOFs that move the point
+  for (int k = 0; k < n; ++k) {
+    if (model_->isAncestorOrSelf(model_->dofFrame(k), frame)) chain.push_back(k);
+  }
+  for (int a : chain) {
+    const Eigen::Vector3d f_x_omega = f_G.cross(Eigen::Vector3d(w.col(a)));
+    for (int b : chain) {
+      if (!model_->isAncestorOrSelf(model_->dofFrame(a), model_->dofFrame(b))) continue;
+      // f . (omega_a x J_b) = (f x omega_a) . J_b
+      const double value = f_x_omega.dot(j.col(b));
+      h(a, b) += value;
+      if (a != b) h(b, a) += value;
+    }
+  }
+  return h;
+}
+
 Eigen::Isometry3d AvatarSystem::framePose(const SimTK::State& state, int frame) const {
   const int body = impl_->frame_body.at(frame);
   if (body < 0) {

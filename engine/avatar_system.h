@@ -113,6 +113,14 @@ class AvatarSystem {
   /// d omega_G / d qdot (3 x numDofs): the angular velocity Jacobian, in ground, of the body that
   /// carries a named point.
   Eigen::MatrixXd pointAngularJacobian(const SimTK::State& state, int point) const;
+  /// sum_c f_c d^2 p_c / dq_a dq_b of a named point's position p(q) in ground (numDofs x numDofs,
+  /// symmetric; f in ground): the curvature a constraint or goal on the point needs for its
+  /// Hessian. For DOF a on the chain to DOF b (or a = b), d J_b / d q_a = omega_a x J_b, J_b the
+  /// point's Jacobian column of b and omega_a the angular-velocity column of a (zero for a slider):
+  /// turning joint a turns b's axis and the point's lever arm alike (every mobilizer here has
+  /// qdot = u).
+  Eigen::MatrixXd pointPositionCurvature(const SimTK::State& state, int point,
+                                         const Eigen::Vector3d& f_G) const;
   /// Pose X_GF of a DH frame in ground. Frames inside a merged joint are not available (throws).
   Eigen::Isometry3d framePose(const SimTK::State& state, int frame) const;
   /// Whole-body centre of mass in ground, m.

@@ -32,6 +32,10 @@ struct Workspace {
   Eigen::VectorXd q_full, u_full, udot_full;
   std::vector<double> base, plus, minus, d_dT;
   Eigen::MatrixXd block_q, block_u, mass;
+  /// One point's Hessian block: (q, u) x (q, u) symmetric, udot x q, and per DOF (tau, u) and
+  /// (tau, tau).
+  Eigen::MatrixXd h_qu, h_udot_q;
+  Eigen::VectorXd h_tau_u, h_tau_tau;
 };
 
 /// The collocation NLP. Variables: q, u, udot, tau of the free DOFs at every collocation point (4
@@ -158,6 +162,10 @@ class CollocationNlp : public NlpProblem {
       w.d_dT.resize(nf_);
       w.block_q.resize(nf_, nf_);
       w.block_u.resize(nf_, nf_);
+      w.h_qu.resize(2 * nf_, 2 * nf_);
+      w.h_udot_q.resize(nf_, nf_);
+      w.h_tau_u.resize(nf_);
+      w.h_tau_tau.resize(nf_);
     }
     cached_residual_.resize(static_cast<size_t>(points_) * nf_);
     buildPattern();
@@ -513,6 +521,67 @@ class CollocationNlp : public NlpProblem {
     }
   }
 
+  bool hasHessian() const override { return options_.exact_hessian && !free_time_; }
+
+  /// Per collocation point: the (q, u) lower triangle, udot x q, (tau_i, u_i) and (tau_i, tau_i);
+  /// then (tau at p + 1, tau at p) of the same DOF when the torque rate is a goal.
+  void hessianPattern(std::vector<int>& rows, std::vector<int>& cols) const override {
+    rows.clear();
+    cols.clear();
+    auto add = [&](int r, int c) {
+      rows.push_back(r);
+      cols.push_back(c);
+    };
+    for (int p = 0; p < points_; ++p) {
+      auto qu = [&](int a) { return a < nf_ ? var(p, kQ, a) : var(p, kU, a - nf_); };
+      for (int a = 0; a < 2 * nf_; ++a)
+        for (int b = 0; b <= a; ++b) add(qu(a), qu(b));
+      for (int j = 0; j < nf_; ++j)
+        for (int i = 0; i < nf_; ++i) add(var(p, kUDot, j), var(p, kQ, i));
+      for (int i = 0; i < nf_; ++i) add(var(p, kTau, i), var(p, kU, i));
+      for (int i = 0; i < nf_; ++i) add(var(p, kTau, i), var(p, kTau, i));
+    }
+    if (p_.torque_rate_weight != 0.0) {
+      for (int p = 0; p + 1 < points_; ++p)
+        for (int i = 0; i < nf_; ++i) add(var(p + 1, kTau, i), var(p, kTau, i));
+    }
+  }
+
+  /// The Hessian of the Lagrangian. Dynamics rows: second differences of lambda^T ID(q, u, udot)
+  /// in q and u (Simbody has no second derivatives), and d (M(q) lambda) / dq for the udot x q
+  /// block (ID is linear in udot); the goals' closed forms; kinematic rows from the point and
+  /// angular Jacobians; the strength rows by central differences of the strength model's
+  /// derivatives. The defects, periodicity and average speeds are linear at a fixed duration.
+  void hessianValues(const double* x, double sigma, const double* lambda, double* v) override {
+    const double T = duration(x);
+    const int block = hessianBlockSize();
+    forEachPoint([&](int p, Workspace& w) {
+      w.h_qu.setZero();
+      w.h_udot_q.setZero();
+      w.h_tau_u.setZero();
+      w.h_tau_tau.setZero();
+      dynamicsCurvature(w, x, p, T, lambda + static_cast<size_t>(p) * nf_);
+      goalCurvature(w, x, p, T, sigma);
+      kinematicCurvature(w, x, p, T, sigma, lambda);
+      strengthCurvature(w, x, p, lambda);
+      double* out = v + static_cast<size_t>(p) * block;
+      for (int a = 0; a < 2 * nf_; ++a)
+        for (int b = 0; b <= a; ++b) *out++ = w.h_qu(a, b);
+      for (int j = 0; j < nf_; ++j)
+        for (int i = 0; i < nf_; ++i) *out++ = w.h_udot_q(j, i);
+      for (int i = 0; i < nf_; ++i) *out++ = w.h_tau_u[i];
+      for (int i = 0; i < nf_; ++i) *out++ = w.h_tau_tau[i];
+    });
+    if (p_.torque_rate_weight != 0.0) {
+      double* out = v + static_cast<size_t>(points_) * block;
+      for (int p = 0; p + 1 < points_; ++p) {
+        const double dt = T * (fraction_[p + 1] - fraction_[p]);
+        for (int i = 0; i < nf_; ++i)
+          *out++ = -2.0 * sigma * p_.torque_rate_weight / (scale_[i] * scale_[i] * dt);
+      }
+    }
+  }
+
   /// Solution trajectory from the variables.
   Trajectory trajectory(const Eigen::VectorXd& x) const {
     std::vector<std::string> cols;
@@ -587,6 +656,238 @@ class CollocationNlp : public NlpProblem {
   };
 
   int var(int point, int kind, int dof) const { return (point * 4 + kind) * nf_ + dof; }
+
+  int hessianBlockSize() const { return nf_ * (2 * nf_ + 1) + nf_ * nf_ + 2 * nf_; }
+
+  /// lambda^T (ID - tau) at the state loaded in w.
+  double weightedResidual(Workspace& w, const double* x, int p, const double* lambda) const {
+    residual(w, x, p, w.plus.data());
+    double s = 0.0;
+    for (int i = 0; i < nf_; ++i) s += lambda[i] * w.plus[i];
+    return s;
+  }
+
+  /// The free rows and columns of M(q) lambda at the state loaded in w.
+  Eigen::VectorXd massTimes(Workspace& w, const double* lambda) const {
+    const Eigen::MatrixXd m = avatar_.massMatrix(w.state);
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(nf_);
+    for (int j = 0; j < nf_; ++j)
+      for (int r = 0; r < nf_; ++r) out[j] += m(free_[j], free_[r]) * lambda[r];
+    return out;
+  }
+
+  /// Second forward differences of phi = lambda^T ID over (q, u) pairs (step 1e-5 (1 + |v|): the
+  /// truncation error O(h) and the rounding error O(eps / h^2) balance), each q configuration
+  /// realized once for all its u perturbations.
+  void dynamicsCurvature(Workspace& w, const double* x, int p, double T, const double* lambda) {
+    if (std::all_of(lambda, lambda + nf_, [](double l) { return l == 0.0; })) return;
+    loadPoint(w, x, p, T);
+    const int n2 = 2 * nf_;
+    std::vector<double> h(n2);
+    for (int a = 0; a < n2; ++a) {
+      const double value = a < nf_ ? w.q_full[free_[a]] : w.u_full[free_[a - nf_]];
+      h[a] = 1e-5 * (1.0 + std::abs(value));
+    }
+    auto setQ = [&] { avatar_.setQ(w.state, w.q_full); };
+    auto setU = [&] { avatar_.setU(w.state, w.u_full); };
+    const double phi0 = weightedResidual(w, x, p, lambda);
+    const Eigen::VectorXd m0 = massTimes(w, lambda);
+    std::vector<double> phi1(n2);                // phi(x + h_a e_a)
+    Eigen::MatrixXd phi2(n2, n2);                // phi(x + h_a e_a + h_b e_b), b <= a
+    // u perturbations at the base q.
+    for (int j = 0; j < nf_; ++j) {
+      double& uj = w.u_full[free_[j]];
+      const double uj0 = uj;
+      uj = uj0 + h[nf_ + j];
+      setU();
+      phi1[nf_ + j] = weightedResidual(w, x, p, lambda);
+      for (int k = 0; k < j; ++k) {
+        double& uk = w.u_full[free_[k]];
+        const double uk0 = uk;
+        uk = uk0 + h[nf_ + k];
+        setU();
+        phi2(nf_ + j, nf_ + k) = weightedResidual(w, x, p, lambda);
+        uk = uk0;
+      }
+      uj = uj0 + 2.0 * h[nf_ + j];
+      setU();
+      phi2(nf_ + j, nf_ + j) = weightedResidual(w, x, p, lambda);
+      uj = uj0;
+    }
+    setU();
+    // q perturbations, with the u perturbations at each.
+    for (int i = 0; i < nf_; ++i) {
+      double& qi = w.q_full[free_[i]];
+      const double qi0 = qi;
+      qi = qi0 + h[i];
+      setQ();
+      phi1[i] = weightedResidual(w, x, p, lambda);
+      const Eigen::VectorXd m1 = massTimes(w, lambda);
+      for (int j = 0; j < nf_; ++j) w.h_udot_q(j, i) = (m1[j] - m0[j]) / h[i];
+      for (int j = 0; j < nf_; ++j) {
+        double& uj = w.u_full[free_[j]];
+        const double uj0 = uj;
+        uj = uj0 + h[nf_ + j];
+        setU();
+        phi2(nf_ + j, i) = weightedResidual(w, x, p, lambda);
+        uj = uj0;
+      }
+      setU();
+      for (int k = 0; k < i; ++k) {
+        double& qk = w.q_full[free_[k]];
+        const double qk0 = qk;
+        qk = qk0 + h[k];
+        setQ();
+        phi2(i, k) = weightedResidual(w, x, p, lambda);
+        qk = qk0;
+      }
+      qi = qi0 + 2.0 * h[i];
+      setQ();
+      phi2(i, i) = weightedResidual(w, x, p, lambda);
+      qi = qi0;
+    }
+    setQ();
+    for (int a = 0; a < n2; ++a) {
+      for (int b = 0; b <= a; ++b) {
+        const double value = a == b ? (phi2(a, a) - 2.0 * phi1[a] + phi0) / (h[a] * h[a])
+                                    : (phi2(a, b) - phi1[a] - phi1[b] + phi0) / (h[a] * h[b]);
+        w.h_qu(a, b) += value;
+        if (a != b) w.h_qu(b, a) += value;
+      }
+    }
+  }
+
+  /// sigma x the goals' second derivatives at point p (fixed duration).
+  void goalCurvature(Workspace& w, const double* x, int p, double T, double sigma) const {
+    const double wp = sigma * T * unit_weight_[p];
+    const double e2 = p_.smooth_abs_epsilon * p_.smooth_abs_epsilon;
+    for (int i = 0; i < nf_; ++i) {
+      const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)], tau = x[var(p, kTau, i)];
+      if (is_global_[i]) {
+        w.h_tau_tau[i] += 2.0 * p_.residual_weight * wp;
+        continue;
+      }
+      w.h_tau_tau[i] += 2.0 * p_.effort_weight * wp / (scale_[i] * scale_[i]);
+      if (p_.metabolic_weight != 0.0) {
+        // sqrt(a^2 + e^2), a = tau u: d2/dtau2 = u^2 e^2 / P^3, d2/du2 = tau^2 e^2 / P^3,
+        // d2/dtau du = a (a^2 + 2 e^2) / P^3; sqrt(tau^2 + e^2): d2/dtau2 = e^2 / Q^3.
+        const double wm = p_.metabolic_weight * wp;
+        const double a = tau * u;
+        const double power = std::sqrt(a * a + e2), power3 = power * power * power;
+        const double torque = std::sqrt(tau * tau + e2);
+        w.h_tau_tau[i] += wm * (u * u * e2 / power3 + heat_[i] * e2 / (torque * torque * torque));
+        w.h_qu(nf_ + i, nf_ + i) += wm * tau * tau * e2 / power3;
+        w.h_tau_u[i] += wm * a * (a * a + 2.0 * e2) / power3;
+      }
+      double d = 0.0, dd = 0.0;
+      if (p_.displacement_weight != 0.0) {
+        jointDisplacementTerm(q, neutral_[i], 1.0, &d, &dd);
+        w.h_qu(i, i) += p_.displacement_weight * wp * dd;
+      }
+      if (p_.discomfort_weight != 0.0 && has_range_[i]) {
+        discomfortTerm(q, range_[i], gamma_[i], &d, &dd);
+        w.h_qu(i, i) += p_.discomfort_weight * wp * dd;
+      }
+      if (p_.joint_tracking_weight != 0.0 && reference_column_[i] >= 0)
+        w.h_qu(i, i) += 2.0 * p_.joint_tracking_weight * wp;
+    }
+    if (p_.torque_rate_weight != 0.0) {
+      for (int side : {-1, 1}) {  // the intervals before and after p
+        const int other = p + side;
+        if (other < 0 || other >= points_) continue;
+        const double dt = T * std::abs(fraction_[other] - fraction_[p]);
+        for (int i = 0; i < nf_; ++i)
+          w.h_tau_tau[i] += 2.0 * sigma * p_.torque_rate_weight / (scale_[i] * scale_[i] * dt);
+      }
+    }
+  }
+
+  /// Point targets, point bounds and point tracking at point p: their Jacobians' products and the
+  /// position curvature of AvatarSystem::pointPositionCurvature.
+  void kinematicCurvature(Workspace& w, const double* x, int p, double T, double sigma,
+                          const double* lambda) {
+    bool loaded = false;
+    auto load = [&] {
+      if (!loaded) loadPoint(w, x, p, T);
+      loaded = true;
+    };
+    // H += weight (J^T J) + C(f), over the free DOFs.
+    auto add = [&](int point, double jtj_weight, const Eigen::Vector3d& f) {
+      Eigen::MatrixXd h = avatar_.pointPositionCurvature(w.state, point, f)(free_, free_);
+      if (jtj_weight != 0.0) {
+        const Eigen::MatrixXd j = avatar_.pointJacobian(w.state, point)(Eigen::all, free_);
+        h += jtj_weight * j.transpose() * j;
+      }
+      w.h_qu.topLeftCorner(nf_, nf_) += h;
+    };
+    for (size_t k = 0; k < targets_.size(); ++k) {
+      const Target& t = targets_[k];
+      if (t.collocation_point != p) continue;
+      const int row = target_rows_[k];
+      if (lambda[row] == 0.0 && (t.tolerance > 0.0 || (lambda[row + 1] == 0.0 &&
+                                                       lambda[row + 2] == 0.0)))
+        continue;
+      load();
+      if (t.tolerance > 0.0) {  // |e|^2 / tol^2
+        const Eigen::Vector3d e = avatar_.pointPosition(w.state, t.point) -
+                                  targetPosition(t, fraction_[p] * T);
+        const double s = 2.0 * lambda[row] / (t.tolerance * t.tolerance);
+        add(t.point, s, s * e);
+      } else {
+        add(t.point, 0.0, Eigen::Vector3d(lambda[row], lambda[row + 1], lambda[row + 2]));
+      }
+    }
+    for (size_t k = 0; k < bounds_.size(); ++k) {
+      const Bound& b = bounds_[k];
+      const double l = lambda[first_bound_row_ + static_cast<int>(k)];
+      if (b.collocation_point != p || l == 0.0) continue;
+      load();
+      add(b.point, 0.0, l * Eigen::Vector3d::Unit(b.axis));
+    }
+    for (size_t c = 0; c < p_.point_tracking.size(); ++c) {
+      const PointTracking& t = p_.point_tracking[c];
+      const double s = 2.0 * sigma * t.weight * T * unit_weight_[p];
+      if (s == 0.0) continue;
+      load();
+      const Eigen::Vector3d e =
+          avatar_.pointPosition(w.state, tracked_points_[c]) - t.target_G_m(fraction_[p] * T);
+      add(tracked_points_[c], s, s * e);
+    }
+  }
+
+  /// The strength rows tau - tau_max(q, u) <= 0 and tau_min(q, u) - tau <= 0 at point p.
+  void strengthCurvature(Workspace& w, const double* x, int p, const double* lambda) const {
+    const int ns = static_cast<int>(strength_dofs_.size());
+    for (int s = 0; s < ns; ++s) {
+      const int i = strength_dofs_[s];
+      const int row = first_strength_row_ + 2 * (p * ns + s);
+      const double l_max = lambda[row], l_min = lambda[row + 1];
+      if (l_max == 0.0 && l_min == 0.0) continue;
+      const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)];
+      const double hq = 1e-6 * (1.0 + std::abs(q)), hu = 1e-6 * (1.0 + std::abs(u));
+      // Second derivatives of l_min tau_min - l_max tau_max by central differences.
+      auto gradient = [&](double qq, double uu, double& g_q, double& g_u) {
+        double dq_max = 0.0, du_max = 0.0, dq_min = 0.0, du_min = 0.0;
+        avatar_.strength().maxTorqueDerivatives(free_[i], qq, uu, dq_max, du_max);
+        avatar_.strength().minTorqueDerivatives(free_[i], qq, uu, dq_min, du_min);
+        g_q = l_min * dq_min - l_max * dq_max;
+        g_u = l_min * du_min - l_max * du_max;
+      };
+      double gq_p, gu_p, gq_m, gu_m, gq_up, gu_up, gq_um, gu_um;
+      gradient(q + hq, u, gq_p, gu_p);
+      gradient(q - hq, u, gq_m, gu_m);
+      gradient(q, u + hu, gq_up, gu_up);
+      gradient(q, u - hu, gq_um, gu_um);
+      const double h_qq = (gq_p - gq_m) / (2.0 * hq);
+      const double h_uu = (gu_up - gu_um) / (2.0 * hu);
+      const double h_qu = 0.5 * ((gu_p - gu_m) / (2.0 * hq) + (gq_up - gq_um) / (2.0 * hu));
+      w.h_qu(i, i) += h_qq;
+      w.h_qu(nf_ + i, nf_ + i) += h_uu;
+      w.h_qu(nf_ + i, i) += h_qu;
+      w.h_qu(i, nf_ + i) += h_qu;
+    }
+  }
+
   int timeVariable() const { return points_ * 4 * nf_; }
 
   int freeIndex(const std::string& name) const {
@@ -756,6 +1057,7 @@ class CollocationNlp : public NlpProblem {
     }
     first_target_row_ = row;
     for (const Target& t : targets_) {
+      target_rows_.push_back(row);
       for (int a = 0; a < (t.tolerance > 0.0 ? 1 : 3); ++a) {
         for (int c = 0; c < nf_; ++c) add(row, var(t.collocation_point, kQ, c));
         if (free_time_) add(row, timeVariable());
@@ -953,6 +1255,7 @@ class CollocationNlp : public NlpProblem {
   int first_defect_row_ = 0, first_target_row_ = 0, first_strength_row_ = 0, first_bound_row_ = 0;
   int first_speed_row_ = 0, num_rows_ = 0;
   std::vector<double> cached_x_, cached_residual_, x_perturbed_;
+  std::vector<int> target_rows_;  ///< first constraint row of each target
 };
 
 }  // namespace

@@ -19,6 +19,10 @@ namespace dhsim::engine {
 struct CollocationOptions {
   IpoptOptions ipopt;
   bool central_differences = false;  ///< forward differences otherwise
+  /// Give Ipopt the Hessian of the Lagrangian (second differences of the inverse dynamics, exact
+  /// goals and kinematics) instead of its limited-memory approximation. Fixed duration only (with
+  /// a free final time the approximation is used).
+  bool exact_hessian = false;
   /// Worker threads for the per-point dynamics and their Jacobian blocks, each with its own
   /// SimTK::State; 0: one per hardware thread.
   int threads = 1;

@@ -626,24 +626,10 @@ class PostureNlp : public NlpProblem {
     return out;
   }
 
-  /// Adds sum_c f_c d^2 p_c / dq_a dq_b of a point p(q) to h. For DOF a on the chain to DOF b,
-  /// d J_b / d q_a = omega_a x J_b (J_b the point's Jacobian column of b, omega_a the joint axis of
-  /// a in ground, zero for a slider): turning joint a turns b's axis and the point's lever arm
-  /// alike. Every mobilizer here has qdot = u, so the columns are the q derivatives.
+  /// Adds sum_c f_c d^2 p_c / dq_a dq_b of a point p(q) to h (free DOFs).
   void addPointCurvature(int point, const Eigen::Vector3d& f, Eigen::MatrixXd& h) const {
     if (f.isZero(0.0)) return;
-    const Eigen::MatrixXd j = avatar_.pointJacobian(state_, point);
-    const Eigen::MatrixXd w = avatar_.pointAngularJacobian(state_, point);
-    const std::vector<int> dofs = movers(point);
-    for (int a : dofs) {
-      const Eigen::Vector3d axis = w.col(r_.free[a]);
-      for (int b : dofs) {
-        if (!before(a, b)) continue;
-        const double value = f.dot(axis.cross(Eigen::Vector3d(j.col(r_.free[b]))));
-        h(a, b) += value;
-        if (a != b) h(b, a) += value;
-      }
-    }
+    h += avatar_.pointPositionCurvature(state_, point, f)(r_.free, r_.free);
   }
 
   /// Adds l d^2 (a_G . d) / dq_a dq_b of a direction row: d (omega_b x a_G) / dq_a = omega_a x

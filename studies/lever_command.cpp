@@ -136,6 +136,7 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
     options.ipopt.extra = sc.ipopt_options;
     options.threads = sc.threads;
     options.central_differences = sc.central_differences;
+    options.exact_hessian = sc.exact_hessian;
     if (!o.quiet) {
       err << "dhsim lever: " << setup->problem.free_dofs.size() << " free DOFs, " << sc.intervals
           << " " << sc.transcription << " intervals, percentile " << percentile << "\n";

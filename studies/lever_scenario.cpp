@@ -252,12 +252,18 @@ LeverScenario loadLeverScenario(const std::string& path_or_name) {
 
   const Fields solver(r, mapOrEmpty(root, "solver"), "solver",
                       {"max_iterations", "tolerance", "constraint_tolerance", "max_wall_s",
-                       "threads", "central_differences", "ipopt"});
+                       "threads", "central_differences", "hessian", "ipopt"});
   solver.positiveInt("max_iterations", sc.max_iterations);
   solver.positive("tolerance", sc.tolerance);
   solver.positive("constraint_tolerance", sc.constraint_tolerance);
   solver.nonNegative("max_wall_s", sc.max_wall_s);
   solver.flag("central_differences", sc.central_differences);
+  if (YAML::Node n = solver.get("hessian")) {
+    const std::string hessian = r.text(n, "solver.hessian");
+    if (hessian != "exact" && hessian != "limited-memory")
+      r.fail("solver.hessian", "= '" + hessian + "': expected exact or limited-memory");
+    sc.exact_hessian = hessian == "exact";
+  }
   if (YAML::Node n = solver.get("threads")) {
     sc.threads = r.integer(n, "solver.threads");
     if (sc.threads < 0)

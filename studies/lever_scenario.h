@@ -23,6 +23,7 @@
 //   solver: {max_iterations: 1000, tolerance: 1e-6, constraint_tolerance: 1e-6, max_wall_s: 0,
 //            threads: 1,                       # collocation worker threads; 0: one per core
 //            central_differences: false,       # Jacobian blocks by central differences
+//            hessian: limited-memory,          # or exact (engine/collocation.h)
 //            ipopt: {mu_strategy: adaptive}}   # further Ipopt options by name
 //
 // Everything but `handle.start` and `handle.end` has the defaults shown. Positions are relative to
@@ -85,6 +86,7 @@ struct LeverScenario {
   double max_wall_s = 0.0;
   int threads = 1;
   bool central_differences = false;
+  bool exact_hessian = false;
   std::map<std::string, std::string> ipopt_options;  ///< further Ipopt options, as text
 };
 

@@ -265,6 +265,127 @@ TEST(CollocationProblem, EachGoalHasItsValueAndGradient) {
                         1e-5);
 }
 
+/// The Hessian of the Lagrangian (lower triangle) as a full matrix.
+Eigen::MatrixXd hessianOf(NlpProblem& nlp, const Eigen::VectorXd& x, double sigma,
+                          const Eigen::VectorXd& lambda) {
+  std::vector<int> rows, cols;
+  nlp.hessianPattern(rows, cols);
+  std::vector<double> values(rows.size());
+  nlp.hessianValues(x.data(), sigma, lambda.data(), values.data());
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(nlp.numVariables(), nlp.numVariables());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_GE(rows[k], cols[k]);
+    h(rows[k], cols[k]) += values[k];
+    if (rows[k] != cols[k]) h(cols[k], rows[k]) += values[k];
+  }
+  return h;
+}
+
+/// Central differences (relative step `step`) of sigma grad f + J^T lambda, symmetrized.
+Eigen::MatrixXd lagrangianHessianByDifferences(NlpProblem& nlp, const Eigen::VectorXd& x,
+                                               double sigma, const Eigen::VectorXd& lambda,
+                                               double step) {
+  const int n = nlp.numVariables();
+  std::vector<int> rows, cols;
+  nlp.jacobianPattern(rows, cols);
+  auto gradient = [&](const Eigen::VectorXd& at) {
+    Eigen::VectorXd g(n);
+    nlp.objectiveGradient(at.data(), g.data());
+    g *= sigma;
+    std::vector<double> values(rows.size());
+    nlp.jacobianValues(at.data(), values.data());
+    for (size_t k = 0; k < rows.size(); ++k) g[cols[k]] += lambda[rows[k]] * values[k];
+    return g;
+  };
+  Eigen::MatrixXd h(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double h_i = step * (1.0 + std::abs(x[i]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[i] += h_i;
+    xm[i] -= h_i;
+    h.col(i) = (gradient(xp) - gradient(xm)) / (2.0 * h_i);
+  }
+  return 0.5 * (h + h.transpose());
+}
+
+/// Every goal, exact and tolerance targets, a point bound and strength limits on the avatar's
+/// spine and right arm: the Hessian against differences of the gradient and the Jacobian.
+TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
+  AvatarSystemOptions with_actuators;
+  with_actuators.actuators = true;
+  const AvatarSystem avatar(test::builtinAvatar(false), Conversion::Merged, with_actuators);
+  SimTK::State state = avatar.makeState();
+  const Eigen::Vector3d hand = avatar.pointPosition(state, "grip_r");
+  OcpProblem p;
+  p.free_dofs = {"spine1_flexion", "shoulder_flexion_r", "shoulder_abduction_r",
+                 "elbow_flexion_r"};
+  p.intervals = 1;
+  p.duration_s = 0.8;
+  p.effort_weight = 0.3;
+  p.normalize_effort_by_strength = true;
+  p.metabolic_weight = 0.1;
+  p.default_maintenance_heat = 1.0;
+  p.smooth_abs_epsilon = 0.5;
+  p.displacement_weight = 2.0;
+  p.discomfort_weight = 3.0;
+  p.torque_rate_weight = 0.5;
+  p.joint_tracking_weight = 4.0;
+  p.joint_reference = Trajectory({"q/elbow_flexion_r"});
+  p.joint_reference.append(0.0, Eigen::VectorXd::Constant(1, 0.3));
+  p.joint_reference.append(0.8, Eigen::VectorXd::Constant(1, 0.9));
+  p.point_tracking = {{"elbow_r", [&](double t) { return Eigen::Vector3d(0.2, -0.3, 1.2 + t); },
+                       5.0}};
+  p.point_targets = {{"grip_r", [&](double) { return Eigen::Vector3d(hand); }, false, 0.8, 0.0},
+                     {"grip_r", [&](double t) { return Eigen::Vector3d(hand.x(), hand.y(), t); },
+                      true, 0.0, 0.05}};
+  p.point_bounds = {{"fingertip_r", Eigen::Vector3d(-1, -1, 0.4), Eigen::Vector3d(1, 1, 1.6)}};
+  p.strength_limits = true;
+  CollocationOptions exact;
+  exact.exact_hessian = true;
+  exact.central_differences = true;
+  auto nlp = makeCollocationNlp(avatar, p, exact);
+  ASSERT_TRUE(nlp->hasHessian());
+  // A posture inside the joint limits, moderate speeds, accelerations and torques.
+  const Eigen::VectorXd unit = randomVariables(*nlp, 21);
+  Eigen::VectorXd x = unit;
+  const int nf = 4;
+  for (int k = 0; k < x.size() / (4 * nf); ++k) {
+    for (int i = 0; i < nf; ++i) {
+      x[(k * 4 + 0) * nf + i] = 0.3 + 0.2 * unit[(k * 4 + 0) * nf + i];
+      x[(k * 4 + 3) * nf + i] = 10.0 * unit[(k * 4 + 3) * nf + i];
+    }
+  }
+  std::mt19937 rng(4);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int dynamics_rows = nlp->numVariables() / (4 * nf) * nf;  // nf per collocation point
+  // (sigma, multipliers on the dynamics rows, on the others, tolerance, step of this check): the
+  // goals and the kinematic and strength rows are exact up to the differences of this check (the
+  // goals' gradient is analytic, so a small step; the Jacobian's dynamics blocks are themselves
+  // central differences, so a larger one); the dynamics curvature comes from forward second
+  // differences, good to O(h) ~ 1e-4 of its scale.
+  const std::tuple<double, bool, bool, double, double> cases[] = {
+      {1.0, false, false, 1e-6, 1e-6}, {0.0, false, true, 1e-5, 1e-4}, {0.0, true, false, 1e-3, 1e-4}};
+  for (const auto& [sigma, on_dynamics, on_others, tolerance, step] : cases) {
+    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nlp->numConstraints());
+    for (int j = 0; j < lambda.size(); ++j) {
+      if (j < dynamics_rows ? on_dynamics : on_others) lambda[j] = normal(rng);
+    }
+    const Eigen::MatrixXd given = hessianOf(*nlp, x, sigma, lambda);
+    const Eigen::MatrixXd numeric =
+        lagrangianHessianByDifferences(*nlp, x, sigma, lambda, step);
+    const Eigen::ArrayXXd error =
+        (given - numeric).array().abs() / (tolerance * (1.0 + numeric.array().abs()));
+    Eigen::Index r = 0, c = 0;
+    EXPECT_LT(error.maxCoeff(&r, &c), 1.0)
+        << "sigma " << sigma << (on_dynamics ? ", dynamics rows" : "")
+        << (on_others ? ", other rows" : "") << ": entry (" << r << ", " << c << ") "
+        << given(r, c) << " vs " << numeric(r, c);
+    EXPECT_GT(given.cwiseAbs().maxCoeff(), 10.0 * tolerance);  // not trivially zero
+  }
+  // Without the option the solver approximates the Hessian.
+  EXPECT_FALSE(makeCollocationNlp(avatar, p, {})->hasHessian());
+}
+
 /// A solution written to .sto and read back is the initial guess, on its own mesh and resampled to
 /// a finer one. (Ipopt restarts its limited-memory Hessian and barrier from scratch, so a primal
 /// warm start saves feasibility work, not necessarily iterations.)

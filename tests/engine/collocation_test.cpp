@@ -86,7 +86,8 @@ TEST(Collocation, ExternalLoadsApplyAtEachPointsTimeAndControllersAreIgnored) {
 }
 
 /// Minimum-effort swing-up of a 1 kg, 1 m pendulum in 2 s (torque bound not reached).
-OcpSolution swingUp(const AvatarSystem& pendulum, const std::string& transcription, int intervals) {
+OcpSolution swingUp(const AvatarSystem& pendulum, const std::string& transcription, int intervals,
+                    bool exact_hessian = false) {
   OcpProblem p;
   p.free_dofs = {"joint"};
   p.duration_s = 2.0;
@@ -102,6 +103,7 @@ OcpSolution swingUp(const AvatarSystem& pendulum, const std::string& transcripti
   o.ipopt.tolerance = 1e-10;
   o.ipopt.constraint_tolerance = 1e-10;
   o.central_differences = true;
+  o.exact_hessian = exact_hessian;
   return solveCollocation(pendulum, p, o);
 }
 
@@ -134,6 +136,21 @@ TEST(Collocation, PendulumSwingUpConvergesAtEachSchemesOrder) {
     EXPECT_GT(order1, expected - 0.5) << scheme;
     EXPECT_GT(order2, expected - 0.5) << scheme;
   }
+}
+
+/// The same swing-up with Ipopt's limited-memory approximation and with the Hessian of the
+/// Lagrangian: one optimum, and the Hessian needs far fewer iterations.
+TEST(Collocation, ExactHessianReachesTheSameOptimumInFewerIterations) {
+  const AvatarSystem pendulum(oneDof(JointType::Revolute, true, 1.0, Eigen::Vector3d(1.0, 0, 0)),
+                              Conversion::PerDof);
+  const OcpSolution approximated = swingUp(pendulum, "hermite-simpson", 20);
+  const OcpSolution exact = swingUp(pendulum, "hermite-simpson", 20, true);
+  ASSERT_TRUE(approximated.success) << approximated.message;
+  ASSERT_TRUE(exact.success) << exact.message;
+  EXPECT_NEAR(exact.objective, approximated.objective, 1e-6 * approximated.objective);
+  std::cout << "[measure] swing-up, 20 Hermite-Simpson intervals: " << approximated.iterations
+            << " iterations (limited memory), " << exact.iterations << " (exact Hessian)\n";
+  EXPECT_LT(exact.iterations, approximated.iterations / 2);
 }
 
 /// The NLP's analytic/finite-difference Jacobian against central differences of its constraints at
