@@ -53,8 +53,14 @@ goal:
 # 1e-2 and the objective changing by less than 1e-4 (relative); summary.json reports which.
 # Six limited-memory pairs (Ipopt's default): the 6-interval lever took 251 iterations and 27 s
 # with 6, 441 iterations and 124 s with 50.
+# The Hessian of the Lagrangian (hessian: exact) reaches Ipopt's full tolerance instead (6
+# intervals: Solve_Succeeded at 212.6 J after 195 iterations and 85 s, against 214.4 J, 251
+# iterations and 12.5 s): the dynamics' curvature comes from second differences of the inverse
+# dynamics, nearly 9 times the cost of an iteration, and the problem's negative curvature has Ipopt
+# regularize it at nearly every iteration.
 solver:
   max_iterations: 3000
+  hessian: limited-memory
   threads: 0             # one collocation worker per core (6 intervals: 20 s instead of 26 s)
   tolerance: 1.0e-4
   constraint_tolerance: 1.0e-4
