@@ -692,8 +692,8 @@ class CollocationNlp : public NlpProblem {
     auto setU = [&] { avatar_.setU(w.state, w.u_full); };
     const double phi0 = weightedResidual(w, x, p, lambda);
     const Eigen::VectorXd m0 = massTimes(w, lambda);
-    std::vector<double> phi1(n2);                // phi(x + h_a e_a)
-    Eigen::MatrixXd phi2(n2, n2);                // phi(x + h_a e_a + h_b e_b), b <= a
+    std::vector<double> phi1(n2);  // phi(x + h_a e_a)
+    Eigen::MatrixXd phi2(n2, n2);  // phi(x + h_a e_a + h_b e_b), b <= a
     // u perturbations at the base q.
     for (int j = 0; j < nf_; ++j) {
       double& uj = w.u_full[free_[j]];
@@ -824,13 +824,13 @@ class CollocationNlp : public NlpProblem {
       const Target& t = targets_[k];
       if (t.collocation_point != p) continue;
       const int row = target_rows_[k];
-      if (lambda[row] == 0.0 && (t.tolerance > 0.0 || (lambda[row + 1] == 0.0 &&
-                                                       lambda[row + 2] == 0.0)))
+      if (lambda[row] == 0.0 &&
+          (t.tolerance > 0.0 || (lambda[row + 1] == 0.0 && lambda[row + 2] == 0.0)))
         continue;
       load();
       if (t.tolerance > 0.0) {  // |e|^2 / tol^2
-        const Eigen::Vector3d e = avatar_.pointPosition(w.state, t.point) -
-                                  targetPosition(t, fraction_[p] * T);
+        const Eigen::Vector3d e =
+            avatar_.pointPosition(w.state, t.point) - targetPosition(t, fraction_[p] * T);
         const double s = 2.0 * lambda[row] / (t.tolerance * t.tolerance);
         add(t.point, s, s * e);
       } else {

@@ -19,8 +19,8 @@ double limitPenalty(double r, double& derivative, double& second_derivative) {
   const double dd_base = -0.5 * kLimitFrequency * kLimitFrequency * std::sin(phase);
   const double power_2 = std::pow(base, kLimitExponent - 2);  // base^98
   derivative = kLimitExponent * power_2 * base * d_base;
-  second_derivative = kLimitExponent * power_2 *
-                      ((kLimitExponent - 1) * d_base * d_base + base * dd_base);
+  second_derivative =
+      kLimitExponent * power_2 * ((kLimitExponent - 1) * d_base * d_base + base * dd_base);
   return power_2 * base * base;
 }
 
@@ -49,8 +49,7 @@ double discomfortTerm(double q, const JointRange& range, double gamma, double* d
     *derivative = 2.0 * gamma * dq / (span * kDiscomfortScale) + (d_lower - d_upper) / span;
   }
   if (second_derivative) {
-    *second_derivative =
-        (2.0 * gamma / kDiscomfortScale + dd_lower + dd_upper) / (span * span);
+    *second_derivative = (2.0 * gamma / kDiscomfortScale + dd_lower + dd_upper) / (span * span);
   }
   return gamma * dq * dq / kDiscomfortScale + upper_penalty + lower_penalty;
 }

@@ -189,9 +189,8 @@ class TnlpAdapter : public Ipopt::TNLP {
     for (size_t k = 0; k < rows.size(); ++k) {
       if (rows[k] < 0 || rows[k] >= num_rows || cols[k] < 0 || cols[k] >= n_) {
         throw std::invalid_argument(std::string("NlpProblem: ") + what + " pattern entry " +
-                                    std::to_string(k) + " outside the " +
-                                    std::to_string(num_rows) + " x " + std::to_string(n_) +
-                                    " matrix");
+                                    std::to_string(k) + " outside the " + std::to_string(num_rows) +
+                                    " x " + std::to_string(n_) + " matrix");
       }
     }
   }

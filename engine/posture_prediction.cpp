@@ -477,8 +477,7 @@ class PostureNlp : public NlpProblem {
   /// Exact second derivatives of the kinematic terms (from the point and angular Jacobians) and of
   /// the joint measures; for effort the Gauss-Newton part 2 J_r^T J_r of the squared strength
   /// ratios r, for potential energy differences of the gravity torques.
-  void hessianValues(const double* x, double sigma, const double* lambda,
-                     double* values) override {
+  void hessianValues(const double* x, double sigma, const double* lambda, double* values) override {
     update(x);
     const int nf = numVariables();
     Eigen::MatrixXd h = Eigen::MatrixXd::Zero(nf, nf);
@@ -669,7 +668,8 @@ class PostureNlp : public NlpProblem {
       const Eigen::MatrixXd dg = gravity_jacobian_(r_.free, Eigen::all);
       h += factor * w.potential * 0.5 * (dg + dg.transpose());
     }
-    if (w.effort > 0.0) h += factor * w.effort * 2.0 * ratio_jacobian_.transpose() * ratio_jacobian_;
+    if (w.effort > 0.0)
+      h += factor * w.effort * 2.0 * ratio_jacobian_.transpose() * ratio_jacobian_;
   }
 
   /// The strength ratios r_k = tau_g,k / S_k of the actuated DOFs at a posture realized in state.

@@ -189,9 +189,9 @@ PhysiologyRates PhysiologyModel::evaluate(double t_s, const double* y, double* y
       kSkinMassFraction * kSkinSetPoint_C + (1.0 - kSkinMassFraction) * vasodilation_threshold_C;
   const double warm_body = std::max(body - body_set_point_C, 0.0);
   const double warm_skin = std::max(skin - kSkinSetPoint_C, 0.0);
-  const double regulatory_sweat_g_m2_h =
-      std::min(sweat_gain_ * kSweatDrive_g_m2hK * warm_body * std::exp(warm_skin / kSweatSkinScale_K),
-               kMaxRegulatorySweat_g_m2h);
+  const double regulatory_sweat_g_m2_h = std::min(
+      sweat_gain_ * kSweatDrive_g_m2hK * warm_body * std::exp(warm_skin / kSweatSkinScale_K),
+      kMaxRegulatorySweat_g_m2h);
   const double cold_core = std::max(core_set_point_C_ - core, 0.0);
   const double cold_skin = std::max(kSkinSetPoint_C - skin, 0.0);
   r.shivering_W = kShiveringGain_W_m2K2 * cold_skin * cold_core * a;

@@ -40,11 +40,12 @@ struct PhysiologyOptions {
   double hr_max_margin_bpm = 1.0;
   double vo2max_overload_limit_s = 120.0;
   /// Dehydration raises the core-temperature thresholds of skin vasodilation and sweating, C per %
-  /// body mass lost: hypohydration delays the sweating and vasodilation responses (Montain, Latzka & Sawka
-  /// 1995, J Appl Physiol 79:1434) and raises core temperature by 0.1-0.25 C per 1 % of body mass
-  /// lost (Sawka et al. 2001; about 0.1 C per 1 % in Montain & Coyle 1992, J Appl Physiol 73:1340).
-  /// Since the threshold sets the core temperature of a compensable heat balance, the core rises by
-  /// about this much per % lost; 0.15, the middle of the published range. Set 0 to disable.
+  /// body mass lost: hypohydration delays the sweating and vasodilation responses (Montain, Latzka
+  /// & Sawka 1995, J Appl Physiol 79:1434) and raises core temperature by 0.1-0.25 C per 1 % of
+  /// body mass lost (Sawka et al. 2001; about 0.1 C per 1 % in Montain & Coyle 1992, J Appl Physiol
+  /// 73:1340). Since the threshold sets the core temperature of a compensable heat balance, the
+  /// core rises by about this much per % lost; 0.15, the middle of the published range. Set 0 to
+  /// disable.
   double threshold_per_mass_loss_C_pct = 0.15;
   /// Heat acclimatization (Person::heat_acclimatized), after 10-14 days of exercise in the heat
   /// (Sawka, Wenger & Pandolf 1996, Handbook of Physiology sect. 4 ch. 9; Periard, Racinais &

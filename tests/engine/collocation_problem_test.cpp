@@ -317,8 +317,7 @@ TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
   SimTK::State state = avatar.makeState();
   const Eigen::Vector3d hand = avatar.pointPosition(state, "grip_r");
   OcpProblem p;
-  p.free_dofs = {"spine1_flexion", "shoulder_flexion_r", "shoulder_abduction_r",
-                 "elbow_flexion_r"};
+  p.free_dofs = {"spine1_flexion", "shoulder_flexion_r", "shoulder_abduction_r", "elbow_flexion_r"};
   p.intervals = 1;
   p.duration_s = 0.8;
   p.effort_weight = 0.3;
@@ -333,8 +332,8 @@ TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
   p.joint_reference = Trajectory({"q/elbow_flexion_r"});
   p.joint_reference.append(0.0, Eigen::VectorXd::Constant(1, 0.3));
   p.joint_reference.append(0.8, Eigen::VectorXd::Constant(1, 0.9));
-  p.point_tracking = {{"elbow_r", [&](double t) { return Eigen::Vector3d(0.2, -0.3, 1.2 + t); },
-                       5.0}};
+  p.point_tracking = {
+      {"elbow_r", [&](double t) { return Eigen::Vector3d(0.2, -0.3, 1.2 + t); }, 5.0}};
   p.point_targets = {{"grip_r", [&](double) { return Eigen::Vector3d(hand); }, false, 0.8, 0.0},
                      {"grip_r", [&](double t) { return Eigen::Vector3d(hand.x(), hand.y(), t); },
                       true, 0.0, 0.05}};
@@ -363,23 +362,23 @@ TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
   // goals' gradient is analytic, so a small step; the Jacobian's dynamics blocks are themselves
   // central differences, so a larger one); the dynamics curvature comes from forward second
   // differences, good to O(h) ~ 1e-4 of its scale.
-  const std::tuple<double, bool, bool, double, double> cases[] = {
-      {1.0, false, false, 1e-6, 1e-6}, {0.0, false, true, 1e-5, 1e-4}, {0.0, true, false, 1e-3, 1e-4}};
+  const std::tuple<double, bool, bool, double, double> cases[] = {{1.0, false, false, 1e-6, 1e-6},
+                                                                  {0.0, false, true, 1e-5, 1e-4},
+                                                                  {0.0, true, false, 1e-3, 1e-4}};
   for (const auto& [sigma, on_dynamics, on_others, tolerance, step] : cases) {
     Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nlp->numConstraints());
     for (int j = 0; j < lambda.size(); ++j) {
       if (j < dynamics_rows ? on_dynamics : on_others) lambda[j] = normal(rng);
     }
     const Eigen::MatrixXd given = hessianOf(*nlp, x, sigma, lambda);
-    const Eigen::MatrixXd numeric =
-        lagrangianHessianByDifferences(*nlp, x, sigma, lambda, step);
+    const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*nlp, x, sigma, lambda, step);
     const Eigen::ArrayXXd error =
         (given - numeric).array().abs() / (tolerance * (1.0 + numeric.array().abs()));
     Eigen::Index r = 0, c = 0;
     EXPECT_LT(error.maxCoeff(&r, &c), 1.0)
         << "sigma " << sigma << (on_dynamics ? ", dynamics rows" : "")
-        << (on_others ? ", other rows" : "") << ": entry (" << r << ", " << c << ") "
-        << given(r, c) << " vs " << numeric(r, c);
+        << (on_others ? ", other rows" : "") << ": entry (" << r << ", " << c << ") " << given(r, c)
+        << " vs " << numeric(r, c);
     EXPECT_GT(given.cwiseAbs().maxCoeff(), 10.0 * tolerance);  // not trivially zero
   }
   // Without the option the solver approximates the Hessian.

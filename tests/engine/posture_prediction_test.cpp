@@ -129,8 +129,8 @@ TEST(PosturePrediction, FloorObstacleAndDirectionHoldAndBind) {
   PosturePredictor predictor(avatar);
   SimTK::State state = avatar.makeState();
   PostureProblem p = standing(m);
-  p.targets = {{"fingertip_r", avatar.pointPosition(state, "shoulder_r") +
-                                   Eigen::Vector3d(0.45, -0.1, -0.05)}};
+  p.targets = {{"fingertip_r",
+                avatar.pointPosition(state, "shoulder_r") + Eigen::Vector3d(0.45, -0.1, -0.05)}};
   const PostureSolution free = predictor.solve(p);
   ASSERT_EQ(free.status, PostureStatus::Reached) << free.solver_status;
   avatar.setQ(state, free.q);
@@ -154,8 +154,10 @@ TEST(PosturePrediction, FloorObstacleAndDirectionHoldAndBind) {
   }
   {
     PostureProblem box = p;
-    box.obstacles = {{"box", elbow - Eigen::Vector3d::Constant(0.04),
-                      elbow + Eigen::Vector3d::Constant(0.04), {"elbow_r"}}};
+    box.obstacles = {{"box",
+                      elbow - Eigen::Vector3d::Constant(0.04),
+                      elbow + Eigen::Vector3d::Constant(0.04),
+                      {"elbow_r"}}};
     check(box, "obstacle");
     const Eigen::Vector3d e = avatar.pointPosition(state, "elbow_r");
     const Eigen::Vector3d lower = box.obstacles[0].lower_G_m, upper = box.obstacles[0].upper_G_m;
@@ -378,8 +380,10 @@ TEST(PosturePrediction, HessianMatchesDifferencesOfGradientAndJacobian) {
   SimTK::State state = avatar.makeState();
   avatar.setQ(state, q);
   const Eigen::Vector3d wrist = avatar.pointPosition(state, m.findPoint("wrist_r"));
-  p.obstacles = {{"panel", wrist - Eigen::Vector3d(0.1, 0.05, 0.1),
-                  wrist + Eigen::Vector3d(0.05, 0.1, 0.05), {"elbow_r", "wrist_r"}}};
+  p.obstacles = {{"panel",
+                  wrist - Eigen::Vector3d(0.1, 0.05, 0.1),
+                  wrist + Eigen::Vector3d(0.05, 0.1, 0.05),
+                  {"elbow_r", "wrist_r"}}};
   std::normal_distribution<double> normal(0.0, 1.0);
   for (bool closest : {false, true}) {
     p.weights = {1.0, 1.0, 0.0, 0.01};  // displacement, discomfort, potential energy

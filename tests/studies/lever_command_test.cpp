@@ -287,8 +287,7 @@ TEST(LeverCommand, BadInputExitsTwoWithAMessageAndNoFiles) {
        "motion.time_law"},
       {"lever --scenario " + scenarioWith(dir, "percentile: 50}", "percentile: 40}") + out,
        "avatar.percentile"},
-      {"lever --scenario " +
-           scenarioWith(dir, "hessian: limited-memory", "hessian: newton") + out,
+      {"lever --scenario " + scenarioWith(dir, "hessian: limited-memory", "hessian: newton") + out,
        "solver.hessian: = 'newton': expected exact or limited-memory"},
       {"verify --solution " + (dir / "nowhere").string(), "not a folder"},
       {"verify", "--solution"},
