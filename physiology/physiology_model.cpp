@@ -28,7 +28,7 @@ constexpr double kCloToM2K_W = 0.155;
 constexpr double kCoreSetPoint_C = 36.8;
 constexpr double kSkinSetPoint_C = 33.7;
 constexpr double kSkinBloodFlowNeutral = 6.3;
-constexpr double kSkinBloodFlowDilation = 200.0;
+constexpr double kSkinBloodFlowDilation = 120.0;
 constexpr double kSkinBloodFlowConstriction = 0.5;
 constexpr double kShiveringGain_W_m2K2 = 19.4;
 /// Skin diffusion at zero regulatory sweating, fraction of E_max (Gagge et al. 1986).

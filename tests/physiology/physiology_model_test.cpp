@@ -67,11 +67,11 @@ TEST(HeatAcclimatization, SkinVasodilationStartsAtALowerCoreTemperature) {
   std::array<double, kNumStates> y = plain.initialState();
   y[kSkinTemp_C] = 33.7;
   // Between the two set points only the acclimatized person vasodilates: Gagge's
-  // 6.3 + 200 (Tc - set point) L m^-2 h^-1.
+  // 6.3 + 120 (Tc - set point) L m^-2 h^-1 (Gagge et al. 1986).
   y[kCoreTemp_C] = 36.7;
   EXPECT_DOUBLE_EQ(plain.evaluate(0.0, y.data(), nullptr).skin_blood_flow_L_m2_h, 6.3);
   EXPECT_NEAR(acclimatized.evaluate(0.0, y.data(), nullptr).skin_blood_flow_L_m2_h,
-              6.3 + 200.0 * (36.7 - acclimatized.coreSetPoint_C()), 1e-9);
+              6.3 + 120.0 * (36.7 - acclimatized.coreSetPoint_C()), 1e-9);
 }
 
 TEST(HeatAcclimatization, SweatsMoreAndHasSmallerHeartRateDriftsAtTheSameState) {
@@ -125,12 +125,12 @@ TEST(Dehydration, RaisesTheVasodilationThreshold) {
   y[kCoreTemp_C] = 37.2;
   // Threshold 36.8 + 0.15 C/% x 2 % = 37.1 C: the flow is Gagge's at 0.1 C above threshold.
   EXPECT_NEAR(model.evaluate(0.0, y.data(), nullptr).skin_blood_flow_L_m2_h,
-              6.3 + 200.0 * (37.2 - (36.8 + 0.15 * 2.0)), 1e-9);
+              6.3 + 120.0 * (37.2 - (36.8 + 0.15 * 2.0)), 1e-9);
   o.threshold_per_mass_loss_C_pct = 0.0;
   PhysiologyModel off(dry, o);
   off.setInputs(rate(300.0), Environment{});
   EXPECT_NEAR(off.evaluate(0.0, y.data(), nullptr).skin_blood_flow_L_m2_h,
-              6.3 + 200.0 * (37.2 - 36.8), 1e-9);
+              6.3 + 120.0 * (37.2 - 36.8), 1e-9);
 }
 
 TEST(InputSegments, InterpolateLinearlyAndClampToTheirSpan) {
