@@ -475,8 +475,8 @@ class PostureNlp : public NlpProblem {
   }
 
   /// Exact second derivatives of the kinematic terms (from the point and angular Jacobians) and of
-  /// the joint measures; for effort the Gauss-Newton part 2 J_r^T J_r of the squared strength
-  /// ratios r, for potential energy differences of the gravity torques.
+  /// the joint measures; effortHessian() for effort, differences of the gravity torques for
+  /// potential energy.
   void hessianValues(const double* x, double sigma, const double* lambda, double* values) override {
     update(x);
     const int nf = numVariables();
@@ -668,8 +668,71 @@ class PostureNlp : public NlpProblem {
       const Eigen::MatrixXd dg = gravity_jacobian_(r_.free, Eigen::all);
       h += factor * w.potential * 0.5 * (dg + dg.transpose());
     }
-    if (w.effort > 0.0)
-      h += factor * w.effort * 2.0 * ratio_jacobian_.transpose() * ratio_jacobian_;
+    if (w.effort > 0.0) h += factor * w.effort * effortHessian();
+  }
+
+  /// d G_free / d q_free (free x free) at posture q, G the gravity torques: central differences of
+  /// inverse dynamics in fd_state_.
+  Eigen::MatrixXd gravityJacobianAt(Eigen::VectorXd q) {
+    const int nf = numVariables();
+    Eigen::MatrixXd jac(nf, nf);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+    for (int j = 0; j < nf; ++j) {
+      const int k = r_.free[j];
+      const double q0 = q[k], step = 1e-5 * std::max(1.0, std::abs(q0));
+      q[k] = q0 + step;
+      avatar_.setQ(fd_state_, q);
+      const Eigen::VectorXd plus = avatar_.inverseDynamics(fd_state_, zero);
+      q[k] = q0 - step;
+      avatar_.setQ(fd_state_, q);
+      const Eigen::VectorXd minus = avatar_.inverseDynamics(fd_state_, zero);
+      q[k] = q0;
+      const Eigen::VectorXd column = (plus - minus) / (2.0 * step);
+      jac.col(j) = column(r_.free);
+    }
+    return jac;
+  }
+
+  /// The effort's Hessian with respect to the free q: 2 (J_r^T J_r + sum_k r_k d2 r_k) for the
+  /// strength ratios r_k = tau_k(q) s_k(q_k), s_k = 1 / S_k. With w_k = r_k s_k, sum_k r_k d2 r_k
+  /// = d2 (w . G) + the s_k' and s_k'' terms, and d2 (w . G) = d3 V[w] (G is the gradient of the
+  /// potential energy V), the derivative along w of dG/dq, by central differences. (The
+  /// Gauss-Newton part alone left Ipopt stalled at its iteration limit.)
+  Eigen::MatrixXd effortHessian() {
+    gravityDerivatives();
+    const int nf = numVariables();
+    Eigen::MatrixXd h = ratio_jacobian_.transpose() * ratio_jacobian_;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q_.size());
+    const Eigen::VectorXd tau = avatar_.inverseDynamics(state_, zero);
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(q_.size());
+    std::vector<int> free_index(q_.size(), -1);
+    for (int i = 0; i < nf; ++i) free_index[r_.free[i]] = i;
+    for (size_t a = 0; a < r_.actuated.size(); ++a) {
+      const int k = r_.actuated[a], i = free_index[k];
+      const double q0 = q_[k], step = 1e-5 * std::max(1.0, std::abs(q0));
+      const double s0 = 1.0 / torqueStrength(*strength_, k, q0, tau[k]);
+      const double s_plus = 1.0 / torqueStrength(*strength_, k, q0 + step, tau[k]);
+      const double s_minus = 1.0 / torqueStrength(*strength_, k, q0 - step, tau[k]);
+      const double ds = (s_plus - s_minus) / (2.0 * step);
+      const double dds = (s_plus - 2.0 * s0 + s_minus) / (step * step);
+      const double r = ratios_[a];
+      w[k] = r * s0;
+      // r (s' (e_k grad tau_k^T + grad tau_k e_k^T) + tau_k s'' e_k e_k^T), grad tau_k = row k of
+      // dG/dq over the free DOFs.
+      const Eigen::RowVectorXd grad_tau = gravity_jacobian_.row(k);
+      h.row(i) += r * ds * grad_tau;
+      h.col(i) += r * ds * grad_tau.transpose();
+      h(i, i) += r * tau[k] * dds;
+    }
+    const double w_max = w.cwiseAbs().maxCoeff();
+    if (w_max > 0.0) {
+      const double epsilon = 1e-4 / w_max;
+      const Eigen::MatrixXd d3 =
+          (gravityJacobianAt(q_ + epsilon * w) - gravityJacobianAt(q_ - epsilon * w)) /
+          (2.0 * epsilon);
+      h += 0.5 * (d3 + d3.transpose());
+    }
+    return 2.0 * h;
   }
 
   /// The strength ratios r_k = tau_g,k / S_k of the actuated DOFs at a posture realized in state.
@@ -684,32 +747,33 @@ class PostureNlp : public NlpProblem {
     return ratio;
   }
 
-  /// Forward differences over the free DOFs of the gravity torques (numDofs x free) and, with
+  /// Central differences over the free DOFs of the gravity torques (numDofs x free) and, with
   /// effort weighted, of the strength ratios (actuated x free), at the current posture.
   void gravityDerivatives() {
     if (gravity_derivatives_valid_) return;
     const int nf = numVariables();
-    Eigen::VectorXd g0, g1;
     const bool effort = r_.weights.effort > 0.0;
-    if (effort)
-      ratios_ = strengthRatios(state_, q_, g0);
-    else
-      g0 = avatar_.inverseDynamics(state_, Eigen::VectorXd::Zero(q_.size()));
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q_.size());
+    Eigen::VectorXd g_plus, g_minus, r_plus, r_minus;
+    if (effort) ratios_ = strengthRatios(state_, q_, g_plus);
     gravity_jacobian_.resize(q_.size(), nf);
     ratio_jacobian_.resize(r_.actuated.size(), nf);
     Eigen::VectorXd q = q_;
     for (int i = 0; i < nf; ++i) {
       const int k = r_.free[i];
-      const double step = 1e-7 * std::max(1.0, std::abs(q_[k]));
-      q[k] = q_[k] + step;
-      avatar_.setQ(fd_state_, q);
-      if (effort) {
-        ratio_jacobian_.col(i) = (strengthRatios(fd_state_, q, g1) - ratios_) / step;
-      } else {
-        g1 = avatar_.inverseDynamics(fd_state_, Eigen::VectorXd::Zero(q.size()));
+      const double step = 1e-5 * std::max(1.0, std::abs(q_[k]));
+      for (int side : {1, -1}) {
+        q[k] = q_[k] + side * step;
+        avatar_.setQ(fd_state_, q);
+        Eigen::VectorXd& g = side > 0 ? g_plus : g_minus;
+        if (effort)
+          (side > 0 ? r_plus : r_minus) = strengthRatios(fd_state_, q, g);
+        else
+          g = avatar_.inverseDynamics(fd_state_, zero);
       }
-      gravity_jacobian_.col(i) = (g1 - g0) / step;
       q[k] = q_[k];
+      gravity_jacobian_.col(i) = (g_plus - g_minus) / (2.0 * step);
+      if (effort) ratio_jacobian_.col(i) = (r_plus - r_minus) / (2.0 * step);
     }
     gravity_derivatives_valid_ = true;
   }

@@ -402,16 +402,39 @@ TEST(PosturePrediction, HessianMatchesDifferencesOfGradientAndJacobian) {
           << scale;
     }
   }
-  // Effort: the Gauss-Newton part of the squared strength ratios, positive semidefinite.
+  // Effort: differences of gravity torques inside, so to 1e-4 of the largest entry.
   p.weights = {0.0, 0.0, 1.0, 0.0};
   auto effort = makePostureNlp(avatar, &strength, p, q, false);
   Eigen::VectorXd x(effort->numVariables());
   effort->initialGuess(x);
-  const Eigen::MatrixXd h =
-      hessianOf(*effort, x, 1.0, Eigen::VectorXd::Zero(effort->numConstraints()));
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(h);
-  EXPECT_GT(eigen.eigenvalues().maxCoeff(), 0.0);
-  EXPECT_GT(eigen.eigenvalues().minCoeff(), -1e-9 * eigen.eigenvalues().maxCoeff());
+  Eigen::VectorXd lambda(effort->numConstraints());
+  for (int j = 0; j < lambda.size(); ++j) lambda[j] = normal(rng);
+  const Eigen::MatrixXd given = hessianOf(*effort, x, 1.0, lambda);
+  const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*effort, x, 1.0, lambda);
+  const double scale = std::max(1e-2, numeric.cwiseAbs().maxCoeff());
+  EXPECT_LT((given - numeric).cwiseAbs().maxCoeff(), 1e-4 * scale) << "effort";
+}
+
+/// With the effort measure the solve converges to Ipopt's tolerance, and the posture beats the
+/// other measures' postures on effort.
+TEST(PosturePrediction, EffortIsMinimizedToTolerance) {
+  const AvatarSystem& avatar = test::builtinSystem(false, Conversion::Merged);
+  const models::AvatarModel& m = avatar.model();
+  PosturePredictor predictor(avatar);
+  SimTK::State state = avatar.makeState();
+  PostureProblem p = standing(m);
+  p.targets = {{"fingertip_r",
+                avatar.pointPosition(state, "shoulder_r") + Eigen::Vector3d(0.45, -0.1, -0.05)}};
+  p.weights = {0.0, 0.0, 1.0, 0.0};
+  const PostureSolution effort = predictor.solve(p);
+  ASSERT_EQ(effort.status, PostureStatus::Reached) << effort.solver_status;
+  EXPECT_EQ(effort.solver_status, "Solve_Succeeded");
+  for (const MeasureWeights& other : {MeasureWeights{1, 0, 0, 0}, MeasureWeights{0, 1, 0, 0}}) {
+    p.weights = other;
+    const PostureSolution s = predictor.solve(p);
+    ASSERT_EQ(s.status, PostureStatus::Reached) << s.solver_status;
+    EXPECT_LT(effort.effort, s.effort);
+  }
 }
 
 TEST(PosturePrediction, BadInputNamesTheField) {
