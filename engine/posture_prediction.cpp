@@ -564,11 +564,8 @@ class PostureNlp : public NlpProblem {
     if (gravity) {
       v.potential = avatar_.potentialEnergy(state);
       if (r_.weights.effort > 0.0) {
-        tau_ = avatar_.inverseDynamics(state, Eigen::VectorXd::Zero(q.size()));
-        for (int k : r_.actuated) {
-          const double s = torqueStrength(*strength_, k, q[k], tau_[k]);
-          v.effort += (tau_[k] / s) * (tau_[k] / s);
-        }
+        ratios_ = strengthRatios(state, q, tau_);
+        v.effort = ratios_.squaredNorm();
       }
     }
     return v;
@@ -702,8 +699,7 @@ class PostureNlp : public NlpProblem {
     gravityDerivatives();
     const int nf = numVariables();
     Eigen::MatrixXd h = ratio_jacobian_.transpose() * ratio_jacobian_;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q_.size());
-    const Eigen::VectorXd tau = avatar_.inverseDynamics(state_, zero);
+    const Eigen::VectorXd& tau = tau_;  // gravity torques at q_ (update())
     Eigen::VectorXd w = Eigen::VectorXd::Zero(q_.size());
     std::vector<int> free_index(q_.size(), -1);
     for (int i = 0; i < nf; ++i) free_index[r_.free[i]] = i;
@@ -755,7 +751,6 @@ class PostureNlp : public NlpProblem {
     const bool effort = r_.weights.effort > 0.0;
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q_.size());
     Eigen::VectorXd g_plus, g_minus, r_plus, r_minus;
-    if (effort) ratios_ = strengthRatios(state_, q_, g_plus);
     gravity_jacobian_.resize(q_.size(), nf);
     ratio_jacobian_.resize(r_.actuated.size(), nf);
     Eigen::VectorXd q = q_;
@@ -790,9 +785,10 @@ class PostureNlp : public NlpProblem {
   Eigen::VectorXd q_;
   bool valid_ = false, gradient_valid_ = false, gravity_derivatives_valid_ = false;
   MeasureValues measures_;
-  Eigen::VectorXd gradient_, tau_;
+  Eigen::VectorXd gradient_;
+  Eigen::VectorXd tau_;       ///< gravity torques at q_, with effort weighted
   std::vector<char> before_;  ///< before(a, b) for free DOFs, row-major
-  Eigen::VectorXd ratios_;
+  Eigen::VectorXd ratios_;    ///< strength ratios at q_, with effort weighted
   Eigen::MatrixXd gravity_jacobian_, ratio_jacobian_;
 };
 
