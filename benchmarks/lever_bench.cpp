@@ -92,14 +92,7 @@ dhsim::studies::LeverSetup leverSetup(int intervals) {
 void LeverPullHermiteSimpson(benchmark::State& bm) {
   dhsim::studies::LeverSetup setup = leverSetup(static_cast<int>(bm.range(0)));
   const dhsim::studies::LeverScenario sc = dhsim::studies::loadLeverScenario("lever");
-  dhsim::engine::CollocationOptions options;
-  options.ipopt.max_iterations = sc.max_iterations;
-  options.ipopt.tolerance = sc.tolerance;
-  options.ipopt.constraint_tolerance = sc.constraint_tolerance;
-  options.ipopt.extra = sc.ipopt_options;
-  options.threads = sc.threads;
-  options.central_differences = sc.central_differences;
-  options.exact_hessian = sc.exact_hessian;
+  dhsim::engine::CollocationOptions options = dhsim::studies::leverSolverOptions(sc);
   if (const char* limit = std::getenv("DHSIM_BENCH_MAX_ITERATIONS"))
     options.ipopt.max_iterations = std::atoi(limit);
   if (const char* n = std::getenv("DHSIM_BENCH_LEVER_INTERVALS")) setup = leverSetup(std::atoi(n));

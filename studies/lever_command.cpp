@@ -128,15 +128,7 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
       }
     }
 
-    engine::CollocationOptions options;
-    options.ipopt.max_iterations = sc.max_iterations;
-    options.ipopt.tolerance = sc.tolerance;
-    options.ipopt.constraint_tolerance = sc.constraint_tolerance;
-    options.ipopt.max_wall_s = sc.max_wall_s;
-    options.ipopt.extra = sc.ipopt_options;
-    options.threads = sc.threads;
-    options.central_differences = sc.central_differences;
-    options.exact_hessian = sc.exact_hessian;
+    engine::CollocationOptions options = leverSolverOptions(sc);
     if (!o.quiet) {
       err << "dhsim lever: " << setup->problem.free_dofs.size() << " free DOFs, " << sc.intervals
           << " " << sc.transcription << " intervals, percentile " << percentile << "\n";

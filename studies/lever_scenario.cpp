@@ -285,6 +285,19 @@ Eigen::Vector3d handleTarget_G_m(const LeverScenario& sc, const Eigen::Vector3d&
   return hip_G_m + sc.handle_start_m + s * (sc.handle_end_m - sc.handle_start_m);
 }
 
+engine::CollocationOptions leverSolverOptions(const LeverScenario& sc) {
+  engine::CollocationOptions options;
+  options.ipopt.max_iterations = sc.max_iterations;
+  options.ipopt.tolerance = sc.tolerance;
+  options.ipopt.constraint_tolerance = sc.constraint_tolerance;
+  options.ipopt.max_wall_s = sc.max_wall_s;
+  options.ipopt.extra = sc.ipopt_options;
+  options.threads = sc.threads;
+  options.central_differences = sc.central_differences;
+  options.exact_hessian = sc.exact_hessian;
+  return options;
+}
+
 LeverSetup buildLever(const LeverScenario& sc, int percentile) {
   if (percentile != 5 && percentile != 50 && percentile != 95)
     throw std::invalid_argument("percentile " + std::to_string(percentile) +

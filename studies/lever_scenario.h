@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "engine/avatar_system.h"
+#include "engine/collocation.h"
 #include "engine/ocp_problem.h"
 #include "engine/trajectory.h"
 #include "models/body_dimensions.h"
@@ -114,6 +115,9 @@ struct LeverSetup {
   /// dynamics along it (the handle's resistance included).
   engine::Trajectory guess;
 };
+
+/// The collocation and Ipopt options of the scenario's `solver` section.
+engine::CollocationOptions leverSolverOptions(const LeverScenario& scenario);
 
 /// Builds the study for `scenario` at `percentile` (5, 50 or 95; throws std::invalid_argument
 /// otherwise). Loads of the avatar are set to the handle's resistance.
