@@ -97,4 +97,45 @@ void expectGradientMatches(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
   }
 }
 
+Eigen::MatrixXd hessianOf(engine::NlpProblem& nlp, const Eigen::VectorXd& x, double sigma,
+                          const Eigen::VectorXd& lambda) {
+  std::vector<int> rows, cols;
+  nlp.hessianPattern(rows, cols);
+  std::vector<double> values(rows.size());
+  nlp.hessianValues(x.data(), sigma, lambda.data(), values.data());
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(nlp.numVariables(), nlp.numVariables());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_GE(rows[k], cols[k]);
+    h(rows[k], cols[k]) += values[k];
+    if (rows[k] != cols[k]) h(cols[k], rows[k]) += values[k];
+  }
+  return h;
+}
+
+Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
+                                               double sigma, const Eigen::VectorXd& lambda,
+                                               double step) {
+  const int n = nlp.numVariables();
+  std::vector<int> rows, cols;
+  nlp.jacobianPattern(rows, cols);
+  auto gradient = [&](const Eigen::VectorXd& at) {
+    Eigen::VectorXd g(n);
+    nlp.objectiveGradient(at.data(), g.data());
+    g *= sigma;
+    std::vector<double> values(rows.size());
+    nlp.jacobianValues(at.data(), values.data());
+    for (size_t k = 0; k < rows.size(); ++k) g[cols[k]] += lambda[rows[k]] * values[k];
+    return g;
+  };
+  Eigen::MatrixXd h(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double h_i = step * (1.0 + std::abs(x[i]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[i] += h_i;
+    xm[i] -= h_i;
+    h.col(i) = (gradient(xp) - gradient(xm)) / (2.0 * h_i);
+  }
+  return 0.5 * (h + h.transpose());
+}
+
 }  // namespace dhsim::test

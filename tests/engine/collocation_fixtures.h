@@ -1,5 +1,5 @@
 #pragma once
-// Small models and derivative checks shared by the collocation tests.
+// Small models and derivative checks shared by the collocation and posture-prediction tests.
 
 #include <Eigen/Core>
 #include <memory>
@@ -32,5 +32,15 @@ void expectJacobianMatches(engine::NlpProblem& nlp, const std::string& label,
 /// max(1, |g|)).
 void expectGradientMatches(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
                            const std::string& label, double tolerance = 1e-6);
+
+/// The Hessian of the Lagrangian sigma f + lambda^T g as a full matrix, from the NLP's
+/// lower-triangle pattern (every entry of the pattern is checked to lie on or below the diagonal).
+Eigen::MatrixXd hessianOf(engine::NlpProblem& nlp, const Eigen::VectorXd& x, double sigma,
+                          const Eigen::VectorXd& lambda);
+
+/// Central differences (step `step` (1 + |x_i|)) of sigma grad f + J^T lambda, symmetrized.
+Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
+                                               double sigma, const Eigen::VectorXd& lambda,
+                                               double step);
 
 }  // namespace dhsim::test

@@ -15,10 +15,14 @@
 #include "engine/posture_prediction.h"
 #include "models/joint_strength.h"
 #include "tests/engine/builtin_avatars.h"
+#include "tests/engine/collocation_fixtures.h"
 #include "tests/engine/test_models.h"
 
 namespace dhsim::engine {
 namespace {
+
+using test::hessianOf;
+using test::lagrangianHessianByDifferences;
 
 const AvatarSystem& arm() {
   static AvatarSystem system(test::twoLinkArm());
@@ -322,49 +326,6 @@ TEST(PosturePrediction, GradientsMatchFiniteDifferences) {
   }
 }
 
-/// The Hessian of the Lagrangian sigma f + lambda^T g (pattern: lower triangle) as a full matrix.
-Eigen::MatrixXd hessianOf(NlpProblem& nlp, const Eigen::VectorXd& x, double sigma,
-                          const Eigen::VectorXd& lambda) {
-  std::vector<int> rows, cols;
-  nlp.hessianPattern(rows, cols);
-  std::vector<double> values(rows.size());
-  nlp.hessianValues(x.data(), sigma, lambda.data(), values.data());
-  const int n = nlp.numVariables();
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);
-  for (size_t k = 0; k < rows.size(); ++k) {
-    EXPECT_GE(rows[k], cols[k]);
-    h(rows[k], cols[k]) += values[k];
-    if (rows[k] != cols[k]) h(cols[k], rows[k]) += values[k];
-  }
-  return h;
-}
-
-/// Central differences of sigma grad f + J^T lambda, symmetrized.
-Eigen::MatrixXd lagrangianHessianByDifferences(NlpProblem& nlp, const Eigen::VectorXd& x,
-                                               double sigma, const Eigen::VectorXd& lambda) {
-  const int n = nlp.numVariables();
-  std::vector<int> rows, cols;
-  nlp.jacobianPattern(rows, cols);
-  auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
-    Eigen::VectorXd g(n);
-    nlp.objectiveGradient(at.data(), g.data());
-    g *= sigma;
-    std::vector<double> values(rows.size());
-    nlp.jacobianValues(at.data(), values.data());
-    for (size_t k = 0; k < rows.size(); ++k) g[cols[k]] += lambda[rows[k]] * values[k];
-    return g;
-  };
-  Eigen::MatrixXd h(n, n);
-  for (int i = 0; i < n; ++i) {
-    const double step = 1e-5;
-    Eigen::VectorXd xp = x, xm = x;
-    xp[i] += step;
-    xm[i] -= step;
-    h.col(i) = (lagrangianGradient(xp) - lagrangianGradient(xm)) / (2 * step);
-  }
-  return 0.5 * (h + h.transpose());
-}
-
 TEST(PosturePrediction, HessianMatchesDifferencesOfGradientAndJacobian) {
   const AvatarSystem& avatar = test::builtinSystem(false, Conversion::Merged);
   const models::AvatarModel& m = avatar.model();
@@ -395,7 +356,7 @@ TEST(PosturePrediction, HessianMatchesDifferencesOfGradientAndJacobian) {
     for (int j = 0; j < lambda.size(); ++j) lambda[j] = normal(rng);
     for (double sigma : {0.0, 1.0}) {
       const Eigen::MatrixXd given = hessianOf(*nlp, x, sigma, lambda);
-      const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*nlp, x, sigma, lambda);
+      const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*nlp, x, sigma, lambda, 1e-5);
       const double scale = std::max(1.0, numeric.cwiseAbs().maxCoeff());
       EXPECT_LT((given - numeric).cwiseAbs().maxCoeff(), 1e-5 * scale)
           << (closest ? "closest" : "measure") << ", sigma " << sigma << ": largest entry "
@@ -410,7 +371,7 @@ TEST(PosturePrediction, HessianMatchesDifferencesOfGradientAndJacobian) {
   Eigen::VectorXd lambda(effort->numConstraints());
   for (int j = 0; j < lambda.size(); ++j) lambda[j] = normal(rng);
   const Eigen::MatrixXd given = hessianOf(*effort, x, 1.0, lambda);
-  const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*effort, x, 1.0, lambda);
+  const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*effort, x, 1.0, lambda, 1e-5);
   const double scale = std::max(1e-2, numeric.cwiseAbs().maxCoeff());
   EXPECT_LT((given - numeric).cwiseAbs().maxCoeff(), 1e-4 * scale) << "effort";
 }
