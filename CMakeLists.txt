@@ -14,10 +14,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(DHSIM_BUILD_TESTS "Build the test suite" ON)
 option(DHSIM_BUILD_BENCHMARKS "Build dhsim_bench" ON)
+option(DHSIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DHSIM_FUZZ "Also build the libFuzzer targets tests/fuzz (clang; implies DHSIM_SANITIZE)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(DhsimDependencies)
 include(DhsimWarnings)
+include(DhsimSanitizers)
 
 add_subdirectory(models)
 add_subdirectory(engine)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <stdexcept>
 
@@ -20,6 +21,9 @@ constexpr double kGravity_m_s2 = 9.80665;
 /// Tolerances deciding whether DH rows meet exactly enough to be merged into one mobilizer.
 constexpr double kZeroLength_m = 1e-12;
 constexpr double kOrthogonal = 1e-12;
+/// Axes closer than this to orthogonal, but not within kOrthogonal, are refused: they can only be
+/// a right angle written inexactly, and would silently get one mobilizer per DOF.
+constexpr double kNearlyOrthogonal = 1e-6;
 
 SimTK::Transform toSimTK(const Eigen::Isometry3d& x) {
   SimTK::Mat33 r;
@@ -123,8 +127,20 @@ int groupLength(const models::AvatarModel& model, const models::Branch& branch, 
     r_acc = r_acc * cur.transform(0.0).linear();
     const Eigen::Vector3d axis = r_acc * Eigen::Vector3d::UnitZ();
     bool orthogonal = true;
-    for (const Eigen::Vector3d& other : axes)
-      orthogonal = orthogonal && std::abs(axis.dot(other)) < kOrthogonal;
+    for (size_t k = 0; k < axes.size(); ++k) {
+      const double cosine = std::abs(axis.dot(axes[k]));
+      if (cosine >= kOrthogonal && cosine < kNearlyOrthogonal) {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.3g", cosine);
+        throw std::invalid_argument(
+            model.source() + ": rows '" + frames[branch.frames[start + k]].name + "' and '" +
+            next.name + "': joint axes at cos = " + text +
+            " from a right angle, neither exactly orthogonal (one compound mobilizer) nor "
+            "clearly not; write the twist alpha as an exact right angle (e.g. 90 deg), or use "
+            "the per-dof conversion");
+      }
+      orthogonal = orthogonal && cosine < kOrthogonal;
+    }
     if (!orthogonal) break;
     axes.push_back(axis);
     ++count;

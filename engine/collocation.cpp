@@ -1300,6 +1300,10 @@ OcpSolution solveCollocation(const AvatarSystem& avatar, const OcpProblem& probl
   } else {
     s.message = "the solver stopped with " + r.status + " before a first iterate";
   }
+  if (!s.success) {
+    for (const std::string* cause : {&r.invalid_number, &r.callback_error})
+      if (!cause->empty()) s.message += "; " + *cause;
+  }
   return s;
 }
 

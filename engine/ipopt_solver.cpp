@@ -124,26 +124,40 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
-    f = problem_.objective(x);
-    return std::isfinite(f);
+    return guarded("NlpProblem::objective", [&] {
+      f = problem_.objective(x);
+      return finite("NlpProblem::objective", &f, 1, [](int) { return std::string("f"); });
+    });
   }
   bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad) override {
-    problem_.objectiveGradient(x, grad);
-    return true;
+    return guarded("NlpProblem::objectiveGradient", [&] {
+      problem_.objectiveGradient(x, grad);
+      return finite("NlpProblem::objectiveGradient", grad, n_,
+                    [this](int i) { return "the derivative by " + problem_.variableName(i); });
+    });
   }
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
-    problem_.constraints(x, g);
-    return true;
+    return guarded("NlpProblem::constraints", [&] {
+      problem_.constraints(x, g);
+      return finite("NlpProblem::constraints", g, m_,
+                    [this](int j) { return problem_.constraintName(j); });
+    });
   }
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
                   Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) override {
     if (values == nullptr) {
       std::copy(rows_.begin(), rows_.end(), i_row);
       std::copy(cols_.begin(), cols_.end(), j_col);
-    } else {
-      problem_.jacobianValues(x, values);
+      return true;
     }
-    return true;
+    return guarded("NlpProblem::jacobianValues", [&] {
+      problem_.jacobianValues(x, values);
+      return finite("NlpProblem::jacobianValues", values, static_cast<int>(rows_.size()),
+                    [this](int k) {
+                      return "d " + problem_.constraintName(rows_[k]) + " / d " +
+                             problem_.variableName(cols_[k]);
+                    });
+    });
   }
 
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
@@ -152,10 +166,16 @@ class TnlpAdapter : public Ipopt::TNLP {
     if (values == nullptr) {
       std::copy(hess_rows_.begin(), hess_rows_.end(), i_row);
       std::copy(hess_cols_.begin(), hess_cols_.end(), j_col);
-    } else {
-      problem_.hessianValues(x, obj_factor, lambda, values);
+      return true;
     }
-    return true;
+    return guarded("NlpProblem::hessianValues", [&] {
+      problem_.hessianValues(x, obj_factor, lambda, values);
+      return finite("NlpProblem::hessianValues", values, static_cast<int>(hess_rows_.size()),
+                    [this](int k) {
+                      return "the second derivative by " + problem_.variableName(hess_rows_[k]) +
+                             " and " + problem_.variableName(hess_cols_[k]);
+                    });
+    });
   }
 
   bool usesProblemHessian() const { return exact_hessian_; }
@@ -182,6 +202,34 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
  private:
+  /// Runs a callback; an exception it throws is kept in the result and stops the solve.
+  template <class Callback>
+  bool guarded(const char* name, const Callback& callback) {
+    try {
+      return callback();
+    } catch (const std::exception& e) {
+      if (result_.callback_error.empty())
+        result_.callback_error = std::string(name) + " threw: " + e.what();
+      return false;
+    }
+  }
+
+  /// True if all `count` values are finite; else records the first non-finite one, named by
+  /// `describe(index)`, and returns false (Ipopt then backs off from the point).
+  template <class Describe>
+  bool finite(const char* name, const double* values, int count, const Describe& describe) {
+    for (int k = 0; k < count; ++k) {
+      if (std::isfinite(values[k])) continue;
+      if (result_.invalid_number.empty()) {
+        result_.invalid_number =
+            std::string(name) + " returned " + (std::isnan(values[k]) ? "nan" : "an infinity") +
+            " for " + describe(k) + " at iteration " + std::to_string(result_.iterations);
+      }
+      return false;
+    }
+    return true;
+  }
+
   void checkPattern(const std::vector<int>& rows, const std::vector<int>& cols, int num_rows,
                     const char* what) const {
     if (rows.size() != cols.size())

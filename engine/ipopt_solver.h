@@ -49,9 +49,16 @@ struct IpoptResult {
   double wall_s = 0.0;
   Eigen::VectorXd x;  ///< the last iterate (check `success`)
   Eigen::VectorXd constraint_multipliers;
+  /// The first non-finite number a callback of the problem returned, named at its source (e.g.
+  /// "NlpProblem::constraints returned nan for constraint 12 at iteration 3"); empty if none.
+  /// Ipopt backs off from such a point; the solve fails only if it cannot.
+  std::string invalid_number;
+  /// An exception a callback threw (the solve then stops), with its message; empty if none.
+  std::string callback_error;
 };
 
-/// Solves `problem`. Never throws for a failed solve: it says so in the result. Throws
+/// Solves `problem`. Never throws for a failed solve: it says so in the result (a non-finite
+/// number or an exception from a callback included: see invalid_number, callback_error). Throws
 /// std::invalid_argument for an unknown option or inconsistent problem dimensions.
 IpoptResult solveWithIpopt(NlpProblem& problem, const IpoptOptions& options = {});
 

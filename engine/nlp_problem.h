@@ -5,6 +5,7 @@
 // Hessian of the Lagrangian. No solver types here; engine/ipopt_solver.h solves it with Ipopt.
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace dhsim::engine {
@@ -38,6 +39,11 @@ class NlpProblem {
   /// multipliers lambda (numConstraints()).
   virtual void hessianValues(const double* /*x*/, double /*sigma*/, const double* /*lambda*/,
                              double* /*values*/) {}
+
+  /// What variable i and constraint j stand for, for messages (e.g. "q/elbow_flexion_r at
+  /// t = 0.4 s"); by default their indices.
+  virtual std::string variableName(int i) const { return "variable " + std::to_string(i); }
+  virtual std::string constraintName(int j) const { return "constraint " + std::to_string(j); }
 };
 
 }  // namespace dhsim::engine

@@ -1064,6 +1064,14 @@ PostureSolution PosturePredictor::evaluate(const PostureProblem& problem,
 PostureSolution PosturePredictor::solve(const PostureProblem& problem,
                                         const Eigen::VectorXd& warm_start) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (avatar_.hasExternalLoads()) {
+    // The measures' gradients come from inverse dynamics, which would include the loads, while
+    // the potential energy's value would not: refused rather than half counted.
+    throw std::invalid_argument(
+        "predictPosture: the AvatarSystem carries external loads; the potential-energy and effort "
+        "measures count gravity, passive joints and contact only, so predict the posture on a "
+        "system without them (hand loads are added after the prediction, as dhsim grasp does)");
+  }
   Resolved r = resolve(avatar_, strength_.get(), problem);
   const Eigen::VectorXd start = startPosture(avatar_, r, warm_start);
   findMovingAxes(avatar_, scratch_->state, r, start);

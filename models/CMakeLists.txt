@@ -6,6 +6,7 @@ add_library(dhsim_models
   avatar_scaling.cpp
   avatar_writer.cpp
   joint_strength.cpp
+  field_range.cpp
 )
 target_include_directories(dhsim_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_models PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp)

@@ -1,5 +1,6 @@
 #include "models/avatar_description.h"
 
+#include "models/field_range.h"
 #include "models/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
@@ -18,6 +19,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 using Reader = YamlReader<AvatarFileError>;
+
+constexpr double kMaxNestedIncludes = 8;
 
 void readUnits(const Reader& reader, const YAML::Node& root, AvatarDescription& out,
                double& angle_scale) {
@@ -53,6 +56,18 @@ JointType parseJointType(const Reader& reader, const std::string& text, const st
   reader.fail(field, "unknown joint type '" + text + "' (expected revolute, prismatic or fixed)");
 }
 
+/// An angle of the file (deg or rad as its units say), in rad, within the table's range in deg.
+double readAngle(const Reader& reader, const YAML::Node& node, const std::string& field,
+                 const std::string& range_field, double angle_scale) {
+  const double value = reader.unrangedNumber(node, field);
+  const double deg = value * angle_scale * 180.0 / kPi;
+  const std::string violation = rangeViolation(avatarFileRanges().of(range_field), deg);
+  if (!violation.empty())
+    reader.failValue(angle_scale == 1.0 ? field + " (" + numberText(value) + " rad)" : field,
+                     violation);
+  return value * angle_scale;
+}
+
 DhRowDescription readRow(const Reader& reader, const YAML::Node& node, const std::string& field,
                          double angle_scale) {
   DhRowDescription row;
@@ -63,19 +78,27 @@ DhRowDescription readRow(const Reader& reader, const YAML::Node& node, const std
       {"name", "type", "theta", "d", "a", "alpha", "lower", "upper", "neutral", "stiffness"});
   row.type = parseJointType(
       reader, reader.text(reader.child(node, here, "type", true), here + ".type"), here + ".type");
-  auto num = [&](const char* key, bool inf = false) {
-    return reader.number(reader.child(node, here, key, true), Reader::join(here, key), inf);
-  };
-  row.theta = num("theta") * angle_scale;
-  row.d = num("d");
-  row.a = num("a");
-  row.alpha = num("alpha") * angle_scale;
+  auto child = [&](const char* key) { return reader.child(node, here, key, true); };
+  auto key = [&](const char* k) { return Reader::join(here, k); };
+  row.theta =
+      readAngle(reader, child("theta"), key("theta"), "branches[].rows[].theta", angle_scale);
+  row.d = reader.number(child("d"), key("d"));
+  row.a = reader.number(child("a"), key("a"));
+  row.alpha =
+      readAngle(reader, child("alpha"), key("alpha"), "branches[].rows[].alpha", angle_scale);
   if (row.type == JointType::Fixed) return row;
-  const double limit_scale = row.type == JointType::Revolute ? angle_scale : 1.0;
-  row.lower = num("lower", true) * limit_scale;
-  row.upper = num("upper", true) * limit_scale;
-  row.neutral = num("neutral") * limit_scale;
-  row.stiffness = num("stiffness");
+  const bool revolute = row.type == JointType::Revolute;
+  const double limit_scale = revolute ? angle_scale : 1.0;
+  auto limit = [&](const char* k) {
+    const std::string range =
+        std::string("branches[].rows[].") + k + (revolute ? " (revolute)" : " (prismatic)");
+    return revolute ? readAngle(reader, child(k), key(k), range, angle_scale)
+                    : reader.number(child(k), key(k), true, range);
+  };
+  row.lower = limit("lower");
+  row.upper = limit("upper");
+  row.neutral = limit("neutral");
+  row.stiffness = reader.number(child("stiffness"), key("stiffness"));
   std::ostringstream os;
   if (row.lower > row.upper) {
     os << "lower limit " << row.lower / limit_scale << " is above upper limit "
@@ -86,10 +109,6 @@ DhRowDescription readRow(const Reader& reader, const YAML::Node& node, const std
     os << "neutral " << row.neutral / limit_scale << " lies outside [" << row.lower / limit_scale
        << ", " << row.upper / limit_scale << "]";
     reader.fail(here + ".neutral", os.str());
-  }
-  if (row.stiffness < 0.0) {
-    os << "= " << row.stiffness << ": must not be negative";
-    reader.fail(here + ".stiffness", os.str());
   }
   return row;
 }
@@ -140,7 +159,8 @@ SegmentDescription readSegment(const Reader& reader, const YAML::Node& node,
     reader.fail(key("inertia"), "expected [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]");
   }
   double v[6];
-  for (size_t i = 0; i < 6; ++i) v[i] = reader.number(inertia[i], Reader::index(key("inertia"), i));
+  for (size_t i = 0; i < 6; ++i)
+    v[i] = reader.number(inertia[i], Reader::index(key("inertia"), i), false, key("inertia"));
   seg.inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(seg.inertia);
   const Eigen::Vector3d p = eig.eigenvalues();
@@ -155,9 +175,23 @@ SegmentDescription readSegment(const Reader& reader, const YAML::Node& node,
   return seg;
 }
 
-void readFile(const std::string& path, AvatarDescription& out, int depth) {
-  if (depth > 8) throw AvatarFileError(path + ": include: nested too deeply");
-  Reader reader(path);
+/// Reads `path` into `out`; `chain` holds the files that include it, outermost first.
+void readFile(const std::string& path, AvatarDescription& out, std::vector<std::string>& chain) {
+  std::error_code ec;
+  const std::string canonical = std::filesystem::weakly_canonical(path, ec).string();
+  for (size_t i = 0; i < chain.size(); ++i) {
+    if (chain[i] != canonical) continue;
+    std::string cycle;
+    for (size_t k = i; k < chain.size(); ++k) cycle += chain[k] + " -> ";
+    throw AvatarFileError(chain.back() + ": include: a cycle (" + cycle + canonical + ")");
+  }
+  if (chain.size() > kMaxNestedIncludes) {
+    throw AvatarFileError(chain.back() + ": include: more than " +
+                          std::to_string(static_cast<int>(kMaxNestedIncludes)) +
+                          " files nested in one another");
+  }
+  chain.push_back(canonical);
+  Reader reader(path, &avatarFileRanges());
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -181,7 +215,7 @@ void readFile(const std::string& path, AvatarDescription& out, int depth) {
   if (YAML::Node include = reader.child(root, "", "include", false)) {
     const std::filesystem::path base = std::filesystem::path(path).parent_path();
     const std::string included = (base / reader.text(include, "include")).string();
-    readFile(included, out, depth + 1);
+    readFile(included, out, chain);
     if (out.length_unit != mine.length_unit || out.mass_unit != mine.mass_unit) {
       reader.fail("units", "differ from those of the included file " + included);
     }
@@ -264,9 +298,46 @@ void readFile(const std::string& path, AvatarDescription& out, int depth) {
       replaceOrAdd(out.points, std::move(point));
     }
   }
+  chain.pop_back();
 }
 
 }  // namespace
+
+const FieldRanges& avatarFileRanges() {
+  static const FieldRanges ranges(
+      "avatar file (dhsim avatar --model, avatar: {model: FILE})",
+      {
+          {"body.stature", "m", kMinStature_m, kMaxStature_m, "stature of a scaled file's body"},
+          {"body.mass", "kg", kMinMass_kg, kMaxMass_kg, "body mass of a scaled file's body"},
+          {"branches[].rows[].theta", "deg", -360.0, 360.0,
+           "DH joint angle offset (the same range in rad when units.angle is rad)"},
+          {"branches[].rows[].d", "m or stature", -2.0, 2.0, "DH offset along the previous z"},
+          {"branches[].rows[].a", "m or stature", -2.0, 2.0, "DH link length along x"},
+          {"branches[].rows[].alpha", "deg", -360.0, 360.0, "DH link twist"},
+          {"branches[].rows[].lower (revolute)", "deg", -360.0, 360.0, "lower joint limit", true},
+          {"branches[].rows[].upper (revolute)", "deg", -360.0, 360.0, "upper joint limit", true},
+          {"branches[].rows[].neutral (revolute)", "deg", -360.0, 360.0, "neutral joint angle"},
+          {"branches[].rows[].lower (prismatic)", "m or stature", -10.0, 10.0, "lower joint limit",
+           true},
+          {"branches[].rows[].upper (prismatic)", "m or stature", -10.0, 10.0, "upper joint limit",
+           true},
+          {"branches[].rows[].neutral (prismatic)", "m or stature", -10.0, 10.0,
+           "neutral joint value"},
+          {"branches[].rows[].stiffness", "N m/rad or N/m", 0.0, 1e5,
+           "passive stiffness toward the neutral"},
+          {"segments[].share", "1", 1e-6, 1.0, "share of the de Leva segment's mass"},
+          {"segments[].proximal", "m or stature", -2.0, 2.0, "proximal endpoint in the frame"},
+          {"segments[].distal", "m or stature", -2.0, 2.0, "distal endpoint in the frame"},
+          {"segments[].mediolateral", "1", -10.0, 10.0, "medio-lateral direction in the frame"},
+          {"segments[].mass", "kg or body mass", 1e-6, 300.0, "mass of an explicit segment"},
+          {"segments[].com", "m or stature", -2.0, 2.0, "centre of mass in the frame"},
+          {"segments[].inertia", "kg m^2 (or body mass x stature^2)", -100.0, 100.0,
+           "inertia about the centre of mass, frame axes"},
+          {"segments[].radius", "m or stature", 1e-4, 1.0, "display radius"},
+          {"points[].position", "m or stature", -2.0, 2.0, "position in the frame"},
+      });
+  return ranges;
+}
 
 const char* toString(JointType type) {
   switch (type) {
@@ -281,7 +352,8 @@ const char* toString(JointType type) {
 
 AvatarDescription loadAvatarDescription(const std::string& path) {
   AvatarDescription out;
-  readFile(path, out, 0);
+  std::vector<std::string> chain;
+  readFile(path, out, chain);
   if (out.length_unit == LengthUnit::Meter && out.mass_unit == MassUnit::Kilogram && !out.body) {
     throw AvatarFileError(path +
                           ": body: missing field (a file in m and kg must state the body "

@@ -5,10 +5,9 @@
 // File format (YAML):
 //   units: {length: stature | m, mass: body_mass | kg, angle: deg | rad}
 //   body: {sex: male, stature: 1.715, mass: 76.5}        # only in files already scaled (m, kg)
-//   include: other.yaml                                   # optional: branches, segments and points
-//                                                         # of another file come first; a segment
-//                                                         or # point named again here replaces its
-//                                                         twin
+//   include: other.yaml          # optional, relative to this file: branches, segments and points
+//                                # of another file come first; a segment or point named again
+//                                # here replaces its twin. At most 8 files deep; no cycles.
 //   branches:
 //     - name: leg_r
 //       parent: pelvis_tilt          # a row name, or "ground"
@@ -31,6 +30,7 @@
 #include <vector>
 
 #include "models/body_dimensions.h"
+#include "models/field_range.h"
 
 namespace dhsim::models {
 
@@ -99,6 +99,9 @@ struct AvatarDescription {
 /// Reads and checks an avatar file (structure, types, finite numbers, limits, units, unique names,
 /// known parents and frames). Throws AvatarFileError.
 AvatarDescription loadAvatarDescription(const std::string& path);
+
+/// The documented range of every number of an avatar file.
+const FieldRanges& avatarFileRanges();
 
 /// The built-in descriptions: the 55-DOF gross body, or with a 25-DOF hand per side (105 DOFs).
 std::string builtinAvatarPath(bool with_hands);

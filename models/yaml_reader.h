@@ -9,14 +9,20 @@
 #include <sstream>
 #include <string>
 
+#include "models/field_range.h"
+
 namespace dhsim::models {
 
 /// Reads fields of one YAML file and throws `Error` with messages naming the file, the field path
-/// ("branches[2].rows[0] (knee_flexion_r).lower") and the value.
+/// ("branches[2].rows[0] (knee_flexion_r).lower") and the value. With `ranges`, every number and
+/// integer read is checked against the format's documented range of its field.
 template <class Error>
 class YamlReader {
  public:
-  explicit YamlReader(std::string source) : source_(std::move(source)) {}
+  explicit YamlReader(std::string source, const FieldRanges* ranges = nullptr)
+      : source_(std::move(source)), ranges_(ranges) {}
+
+  const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
     throw Error(source_ + ": " + field + ": " + what);
@@ -35,8 +41,10 @@ class YamlReader {
     return node.as<std::string>();
   }
 
-  double number(const YAML::Node& node, const std::string& field,
-                bool allow_infinite = false) const {
+  /// A number; with ranges, within its field's range (looked up under `range_field` when given,
+  /// else under `field`). Without ranges it must be finite unless `allow_infinite`.
+  double number(const YAML::Node& node, const std::string& field, bool allow_infinite = false,
+                const std::string& range_field = "") const {
     if (!node.IsScalar()) fail(field, "expected a number");
     double value = 0.0;
     try {
@@ -44,10 +52,38 @@ class YamlReader {
     } catch (const YAML::Exception&) {
       fail(field, "'" + node.as<std::string>() + "' is not a number");
     }
-    if (std::isnan(value) || (!allow_infinite && std::isinf(value))) {
+    if (ranges_) {
+      checkRange(range_field.empty() ? field : range_field, field, value);
+    } else if (std::isnan(value) || (!allow_infinite && std::isinf(value))) {
       fail(field, "= " + format(value) + ": must be finite");
     }
     return value;
+  }
+
+  /// A number not checked against any range (NaN refused, infinities accepted): for a field whose
+  /// range the caller checks after converting it.
+  double unrangedNumber(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(field, "expected a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(field, "'" + node.as<std::string>() + "' is not a number");
+    }
+    if (std::isnan(value)) fail(field, "= nan: must be a number");
+    return value;
+  }
+
+  /// Checks `value` (already converted to the table's unit) against the range of `range_field`.
+  void checkRange(const std::string& range_field, const std::string& field, double value) const {
+    if (!ranges_) return;
+    const std::string violation = ranges_->violation(range_field, value);
+    if (!violation.empty()) failValue(field, violation);
+  }
+
+  /// Throws "source: field = value: must lie in ..." for a range violation ("= value: ...").
+  [[noreturn]] void failValue(const std::string& field, const std::string& violation) const {
+    throw Error(source_ + ": " + field + " " + violation);
   }
 
   /// A finite number > 0.
@@ -75,17 +111,21 @@ class YamlReader {
 
   int integer(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) fail(field, "expected an integer");
+    int value = 0;
     try {
-      return node.as<int>();
+      value = node.as<int>();
     } catch (const YAML::Exception&) {
       fail(field, "'" + node.as<std::string>() + "' is not an integer");
     }
+    checkRange(field, field, value);
+    return value;
   }
 
   Eigen::Vector3d vector3(const YAML::Node& node, const std::string& field) const {
     if (!node.IsSequence() || node.size() != 3) fail(field, "expected [x, y, z]");
-    return {number(node[0], field + "[0]"), number(node[1], field + "[1]"),
-            number(node[2], field + "[2]")};
+    return {number(node[0], field + "[0]", false, field),
+            number(node[1], field + "[1]", false, field),
+            number(node[2], field + "[2]", false, field)};
   }
 
   /// Rejects keys outside `allowed`, so that a misspelt optional field is not silently ignored.
@@ -115,6 +155,7 @@ class YamlReader {
 
  private:
   std::string source_;
+  const FieldRanges* ranges_ = nullptr;
 };
 
 }  // namespace dhsim::models

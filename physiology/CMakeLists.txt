@@ -26,6 +26,7 @@ add_library(dhsim_physiology STATIC
   physiology_simulation.cpp
   scenario.cpp
   scenario_reader.cpp
+  scenario_ranges.cpp
 )
 target_include_directories(dhsim_physiology PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_physiology PUBLIC dhsim_cvode dhsim_models)

@@ -7,7 +7,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "physiology/scenario_ranges.h"
+
 namespace dhsim::physiology::detail {
+
+/// Requires `value` within the documented range of `range_field` of the physiology scenario
+/// format (scenario_ranges.h); the message names `field`.
+inline void checkField(const std::string& where, const std::string& field, double value,
+                       const std::string& range_field) {
+  const std::string violation = physiologyScenarioRanges().violation(range_field, value);
+  if (!violation.empty()) throw std::invalid_argument(where + ": " + field + " " + violation);
+}
 
 [[noreturn]] inline void failField(const std::string& where, const std::string& field, double value,
                                    const std::string& what) {

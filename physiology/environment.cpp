@@ -8,20 +8,24 @@ namespace dhsim::physiology {
 
 void validateEnvironment(const Environment& e) {
   const std::string where = "validateEnvironment";
-  detail::checkRange(where, "air_temp_C", e.air_temp_C, -60.0, 60.0);
-  detail::checkRange(where, "relative_humidity_pct", e.relative_humidity_pct, 0.0, 100.0);
-  detail::checkRange(where, "wind_m_s", e.wind_m_s, 0.0, 40.0);
+  detail::checkField(where, "air_temp_C", e.air_temp_C, "environment.air_temp_C");
+  detail::checkField(where, "relative_humidity_pct", e.relative_humidity_pct,
+                     "environment.relative_humidity_pct");
+  detail::checkField(where, "wind_m_s", e.wind_m_s, "environment.wind_m_s");
   if (e.mean_radiant_temp_C) {
-    detail::checkRange(where, "mean_radiant_temp_C", *e.mean_radiant_temp_C, -80.0, 150.0);
+    detail::checkField(where, "mean_radiant_temp_C", *e.mean_radiant_temp_C,
+                       "environment.mean_radiant_temp_C");
   }
-  detail::checkRange(where, "solar_load_W_m2", e.solar_load_W_m2, 0.0, 1500.0);
-  detail::checkRange(where, "altitude_m", e.altitude_m, -500.0, 9000.0);
-  detail::checkRange(where, "terrain_factor", e.terrain_factor, 1.0, 5.0);
-  detail::checkRange(where, "grade_pct", e.grade_pct, -50.0, 50.0);
-  detail::checkRange(where, "clothing.insulation_clo", e.clothing.insulation_clo, 0.0, 5.0);
-  detail::checkRange(where, "clothing.evaporative_resistance_m2kPa_W",
-                     e.clothing.evaporative_resistance_m2kPa_W, 0.0, 1.0);
-  detail::checkRange(where, "carried_load_kg", e.carried_load_kg, 0.0, 200.0);
+  detail::checkField(where, "solar_load_W_m2", e.solar_load_W_m2, "environment.solar_load_W_m2");
+  detail::checkField(where, "altitude_m", e.altitude_m, "environment.altitude_m");
+  detail::checkField(where, "terrain_factor", e.terrain_factor, "environment.terrain_factor");
+  detail::checkField(where, "grade_pct", e.grade_pct, "environment.grade_pct");
+  detail::checkField(where, "clothing.insulation_clo", e.clothing.insulation_clo,
+                     "environment.clothing.insulation_clo");
+  detail::checkField(where, "clothing.evaporative_resistance_m2kPa_W",
+                     e.clothing.evaporative_resistance_m2kPa_W,
+                     "environment.clothing.evaporative_resistance_m2kPa_W");
+  detail::checkField(where, "carried_load_kg", e.carried_load_kg, "environment.carried_load_kg");
 }
 
 double altitudeVo2maxFactor(double altitude_m) {

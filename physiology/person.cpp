@@ -35,26 +35,30 @@ double maxHeartRate_bpm(const Person& person) {
 void validatePerson(const Person& person) {
   const std::string where = "validatePerson";
   detail::checkPositive(where, "mass_kg", person.mass_kg);
-  detail::checkRange(where, "mass_kg", person.mass_kg, 20.0, 250.0);
-  detail::checkRange(where, "stature_m", person.stature_m, 1.0, 2.3);
-  detail::checkRange(where, "age_years", person.age_years, 10.0, 100.0);
+  detail::checkField(where, "mass_kg", person.mass_kg, "person.mass_kg");
+  detail::checkField(where, "stature_m", person.stature_m, "person.stature_m");
+  detail::checkField(where, "age_years", person.age_years, "person.age_years");
   if (person.vo2max_ml_kg_min) {
     detail::checkPositive(where, "vo2max_ml_kg_min", *person.vo2max_ml_kg_min);
-    detail::checkRange(where, "vo2max_ml_kg_min", *person.vo2max_ml_kg_min,
-                       2.0 * kRestingVo2_ml_kg_min, 95.0);
+    detail::checkField(where, "vo2max_ml_kg_min", *person.vo2max_ml_kg_min,
+                       "person.vo2max_ml_kg_min");
   }
   if (person.resting_hr_bpm) {
-    detail::checkRange(where, "resting_hr_bpm", *person.resting_hr_bpm, 25.0, 120.0);
+    detail::checkField(where, "resting_hr_bpm", *person.resting_hr_bpm, "person.resting_hr_bpm");
   }
-  if (person.max_hr_bpm) detail::checkRange(where, "max_hr_bpm", *person.max_hr_bpm, 100.0, 230.0);
+  if (person.max_hr_bpm)
+    detail::checkField(where, "max_hr_bpm", *person.max_hr_bpm, "person.max_hr_bpm");
   if (!(maxHeartRate_bpm(person) > restingHeartRate_bpm(person) + 20.0)) {
     detail::failField(where, "max_hr_bpm", maxHeartRate_bpm(person),
                       "must exceed resting_hr_bpm by more than 20 bpm");
   }
-  detail::checkRange(where, "start_water_deficit_L", person.start_water_deficit_L, -5.0, 20.0);
+  detail::checkField(where, "start_water_deficit_L", person.start_water_deficit_L,
+                     "person.start_water_deficit_L");
   if (person.start_core_temp_C)
-    detail::checkRange(where, "start_core_temp_C", *person.start_core_temp_C, 30.0, 42.0);
-  detail::checkRange(where, "start_skin_temp_C", person.start_skin_temp_C, 10.0, 42.0);
+    detail::checkField(where, "start_core_temp_C", *person.start_core_temp_C,
+                       "person.start_core_temp_C");
+  detail::checkField(where, "start_skin_temp_C", person.start_skin_temp_C,
+                     "person.start_skin_temp_C");
 }
 
 }  // namespace dhsim::physiology

@@ -37,6 +37,7 @@ TimelineSample makeSample(const PhysiologyModel& model, double t_s, const std::v
   s.core_temp_C = y[kCoreTemp_C];
   s.skin_temp_C = y[kSkinTemp_C];
   s.sweat_rate_L_h = r.sweat_L_s * 3600.0;
+  s.respiratory_water_rate_L_h = r.respiratory_water_L_s * 3600.0;
   s.sweat_L = y[kSweat_L];
   s.respiratory_water_L = y[kRespiratoryWater_L];
   s.drunk_L = drunk_L;

@@ -23,6 +23,8 @@ struct TimelineSample {
   double core_temp_C = 0.0;
   double skin_temp_C = 0.0;
   double sweat_rate_L_h = 0.0;
+  /// Water lost in the breath, L/h.
+  double respiratory_water_rate_L_h = 0.0;
   /// Cumulative sweat, respiratory water and drinking, L; deficit = start + sweat + resp - drunk.
   double sweat_L = 0.0;
   double respiratory_water_L = 0.0;

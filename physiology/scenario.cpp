@@ -1,6 +1,7 @@
 #include "physiology/scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -49,6 +50,18 @@ Scenario withMotionDemand(const Scenario& scenario, const std::vector<DemandSamp
     throw std::invalid_argument(where + ": motion_demand must start at time_s = 0");
   }
   const MotionReference& m = *scenario.motion;
+  if (m.repeat) {
+    const double plays = std::ceil((scenario.duration_s - m.start_s) / period_s);
+    const double samples = plays * static_cast<double>(motion_demand.size());
+    if (samples > static_cast<double>(kMaxDemandSamples)) {
+      std::ostringstream what;
+      what << "motion.repeat: the motion (" << period_s << " s, " << motion_demand.size()
+           << " samples) repeated over duration_s = " << scenario.duration_s << " s makes "
+           << samples << " demand samples, more than " << kMaxDemandSamples
+           << "; shorten duration_s or resample the motion";
+      throw std::invalid_argument(where + ": " + what.str());
+    }
+  }
   Scenario s = scenario;
   s.motion.reset();
   // The plays [a, a + period_s) of the motion.
@@ -107,64 +120,82 @@ void validateScenario(const Scenario& s) {
   const std::string where = "validateScenario";
   validatePerson(s.person);
   validateEnvironment(s.environment);
-  detail::checkRange(where, "duration_s", s.duration_s, 0.0, 1e8);
+  detail::checkField(where, "duration_s", s.duration_s, "duration_s");
   for (size_t i = 0; i < s.environment_changes.size(); ++i) {
     const double t = s.environment_changes[i].time_s;
-    detail::checkRange(where, indexed("environment_changes", i, "time_s"), t, 0.0, 1e8);
+    detail::checkField(where, indexed("environment_changes", i, "time_s"), t,
+                       "environment_changes[].time_s");
     if (i > 0)
       checkOrder(where, "environment_changes", i, t, s.environment_changes[i - 1].time_s, true);
     validateEnvironment(s.environment_changes[i].environment);
   }
+  const models::FieldRanges& ranges = physiologyScenarioRanges();
+  const models::FieldRange &time_range = ranges.of("demand[].time_s"),
+                           &rate_range = ranges.of("demand[].metabolic_rate_W"),
+                           &speed_range = ranges.of("demand[].speed_m_s"),
+                           &work_range = ranges.of("demand[].external_work_W"),
+                           &load_range = ranges.of("demand[].target_load.*");
+  auto lazy = [&where](const auto& field, double value, const models::FieldRange& range) {
+    detail::checkRangeLazy(where, field, value, range.min, range.max);
+  };
   for (size_t i = 0; i < s.demand.size(); ++i) {
     const DemandSample& d = s.demand[i];
     auto field = [i](const char* name) { return [i, name] { return indexed("demand", i, name); }; };
-    detail::checkRangeLazy(where, field("time_s"), d.time_s, 0.0, 1e8);
+    lazy(field("time_s"), d.time_s, time_range);
     if (i == 0 && d.time_s != 0.0) {
       detail::failField(where, indexed("demand", i, "time_s"), d.time_s, "the first must be 0");
     }
     if (i > 0 && !(d.time_s > s.demand[i - 1].time_s)) {
       checkOrder(where, "demand", i, d.time_s, s.demand[i - 1].time_s, true);
     }
-    detail::checkRangeLazy(where, field("metabolic_rate_W"), d.metabolic_rate_W, 0.0, 5000.0);
+    lazy(field("metabolic_rate_W"), d.metabolic_rate_W, rate_range);
     if (d.kind == DemandKind::MetabolicRate && !(d.metabolic_rate_W > 0.0)) {
       detail::checkPositive(where, indexed("demand", i, "metabolic_rate_W"), d.metabolic_rate_W);
     }
-    detail::checkRangeLazy(where, field("speed_m_s"), d.speed_m_s, 0.0, 10.0);
-    detail::checkRangeLazy(where, field("external_work_W"), d.external_work_W, 0.0, 2000.0);
+    lazy(field("speed_m_s"), d.speed_m_s, speed_range);
+    lazy(field("external_work_W"), d.external_work_W, work_range);
     for (JointGroup g : kAllJointGroups) {
-      detail::checkRangeLazy(
-          where,
+      lazy(
           [&] { return indexed("demand", i, (std::string("target_load.") + toString(g)).c_str()); },
-          d.target_load[static_cast<int>(g)], 0.0, 1.0);
+          d.target_load[static_cast<int>(g)], load_range);
     }
   }
   for (size_t i = 0; i < s.drinks.size(); ++i) {
-    detail::checkRange(where, indexed("drinks", i, "time_s"), s.drinks[i].time_s, 0.0, 1e8);
+    detail::checkField(where, indexed("drinks", i, "time_s"), s.drinks[i].time_s,
+                       "drinks[].time_s");
     if (i > 0) checkOrder(where, "drinks", i, s.drinks[i].time_s, s.drinks[i - 1].time_s, false);
-    detail::checkRange(where, indexed("drinks", i, "volume_L"), s.drinks[i].volume_L, 0.0, 5.0);
+    detail::checkField(where, indexed("drinks", i, "volume_L"), s.drinks[i].volume_L,
+                       "drinks[].volume_L");
   }
   if (s.motion) {
     if (s.motion->file.empty()) throw std::invalid_argument(where + ": motion.file is empty");
-    detail::checkRange(where, "motion.start_s", s.motion->start_s, 0.0, 1e8);
+    detail::checkField(where, "motion.start_s", s.motion->start_s, "motion.start_s");
     if (!(s.motion->start_s < s.duration_s)) {
       detail::failField(where, "motion.start_s", s.motion->start_s, "must be before duration_s");
     }
-    detail::checkRange(where, "motion.maintenance_W_Nm", s.motion->maintenance_W_Nm, 0.0, 1e3);
+    detail::checkField(where, "motion.maintenance_W_Nm", s.motion->maintenance_W_Nm,
+                       "motion.maintenance_W_Nm");
     if (s.motion->max_torque_Nm)
-      detail::checkPositive(where, "motion.max_torque_Nm", *s.motion->max_torque_Nm);
+      detail::checkField(where, "motion.max_torque_Nm", *s.motion->max_torque_Nm,
+                         "motion.max_torque_Nm");
     for (size_t i = 0; i < s.motion->dofs.size(); ++i) {
       const MotionDofSettings& d = s.motion->dofs[i];
       const std::string field = "motion.dofs." + d.name + ".";
       if (d.maintenance_W_Nm)
-        detail::checkRange(where, field + "maintenance_W_Nm", *d.maintenance_W_Nm, 0.0, 1e3);
-      if (d.max_torque_Nm) detail::checkPositive(where, field + "max_torque_Nm", *d.max_torque_Nm);
+        detail::checkField(where, field + "maintenance_W_Nm", *d.maintenance_W_Nm,
+                           "motion.dofs.*.maintenance_W_Nm");
+      if (d.max_torque_Nm)
+        detail::checkField(where, field + "max_torque_Nm", *d.max_torque_Nm,
+                           "motion.dofs.*.max_torque_Nm");
     }
   }
   if (s.ad_libitum) {
-    detail::checkRange(where, "ad_libitum.interval_s", s.ad_libitum->interval_s, 60.0, 1e6);
-    detail::checkRange(where, "ad_libitum.tolerated_deficit_L", s.ad_libitum->tolerated_deficit_L,
-                       0.0, 10.0);
-    detail::checkRange(where, "ad_libitum.max_volume_L", s.ad_libitum->max_volume_L, 0.0, 5.0);
+    detail::checkField(where, "ad_libitum.interval_s", s.ad_libitum->interval_s,
+                       "ad_libitum.interval_s");
+    detail::checkField(where, "ad_libitum.tolerated_deficit_L", s.ad_libitum->tolerated_deficit_L,
+                       "ad_libitum.tolerated_deficit_L");
+    detail::checkField(where, "ad_libitum.max_volume_L", s.ad_libitum->max_volume_L,
+                       "ad_libitum.max_volume_L");
   }
 }
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "models/yaml_reader.h"
+#include "physiology/scenario_ranges.h"
 
 namespace dhsim::physiology {
 
@@ -11,17 +12,19 @@ namespace {
 
 using Reader = models::YamlReader<std::invalid_argument>;
 
-/// Reads `key` of `node` into `value` when present.
+/// Reads `key` of `node` into `value` when present, within the range of `range_field` (default:
+/// the field itself).
 void optionalNumber(const Reader& r, const YAML::Node& node, const std::string& field,
-                    const char* key, double& value) {
+                    const char* key, double& value, const std::string& range_field = "") {
   if (YAML::Node v = r.child(node, field, key, false))
-    value = r.number(v, Reader::join(field, key));
+    value = r.number(v, Reader::join(field, key), false, range_field);
 }
 
 void optionalNumber(const Reader& r, const YAML::Node& node, const std::string& field,
-                    const char* key, std::optional<double>& value) {
+                    const char* key, std::optional<double>& value,
+                    const std::string& range_field = "") {
   if (YAML::Node v = r.child(node, field, key, false))
-    value = r.number(v, Reader::join(field, key));
+    value = r.number(v, Reader::join(field, key), false, range_field);
 }
 
 Person readPerson(const Reader& r, const YAML::Node& node, const std::string& field) {
@@ -63,28 +66,34 @@ Person readPerson(const Reader& r, const YAML::Node& node, const std::string& fi
   return p;
 }
 
-/// Fields not given keep the values of `base`.
+/// Fields not given keep the values of `base`. Every environment, also one of
+/// environment_changes, has the ranges of the top-level one.
 Environment readEnvironment(const Reader& r, const YAML::Node& node, const std::string& field,
                             Environment e) {
   r.checkKeys(
       node, field,
       {"air_temp_C", "relative_humidity_pct", "wind_m_s", "mean_radiant_temp_C", "solar_load_W_m2",
        "altitude_m", "terrain_factor", "grade_pct", "clothing", "carried_load_kg"});
-  optionalNumber(r, node, field, "air_temp_C", e.air_temp_C);
-  optionalNumber(r, node, field, "relative_humidity_pct", e.relative_humidity_pct);
-  optionalNumber(r, node, field, "wind_m_s", e.wind_m_s);
-  optionalNumber(r, node, field, "mean_radiant_temp_C", e.mean_radiant_temp_C);
-  optionalNumber(r, node, field, "solar_load_W_m2", e.solar_load_W_m2);
-  optionalNumber(r, node, field, "altitude_m", e.altitude_m);
-  optionalNumber(r, node, field, "terrain_factor", e.terrain_factor);
-  optionalNumber(r, node, field, "grade_pct", e.grade_pct);
-  optionalNumber(r, node, field, "carried_load_kg", e.carried_load_kg);
+  auto read = [&](const char* key, auto& value) {
+    optionalNumber(r, node, field, key, value, std::string("environment.") + key);
+  };
+  read("air_temp_C", e.air_temp_C);
+  read("relative_humidity_pct", e.relative_humidity_pct);
+  read("wind_m_s", e.wind_m_s);
+  read("mean_radiant_temp_C", e.mean_radiant_temp_C);
+  read("solar_load_W_m2", e.solar_load_W_m2);
+  read("altitude_m", e.altitude_m);
+  read("terrain_factor", e.terrain_factor);
+  read("grade_pct", e.grade_pct);
+  read("carried_load_kg", e.carried_load_kg);
   if (YAML::Node c = r.child(node, field, "clothing", false)) {
     const std::string f = Reader::join(field, "clothing");
     r.checkKeys(c, f, {"insulation_clo", "evaporative_resistance_m2kPa_W"});
-    optionalNumber(r, c, f, "insulation_clo", e.clothing.insulation_clo);
+    optionalNumber(r, c, f, "insulation_clo", e.clothing.insulation_clo,
+                   "environment.clothing.insulation_clo");
     optionalNumber(r, c, f, "evaporative_resistance_m2kPa_W",
-                   e.clothing.evaporative_resistance_m2kPa_W);
+                   e.clothing.evaporative_resistance_m2kPa_W,
+                   "environment.clothing.evaporative_resistance_m2kPa_W");
   }
   return e;
 }
@@ -159,7 +168,7 @@ MotionReference readMotion(const Reader& r, const YAML::Node& node, const std::s
 }  // namespace
 
 Scenario parseScenario(const YAML::Node& root, const std::string& source) {
-  const Reader r(source);
+  const Reader r(source, &physiologyScenarioRanges());
   r.checkKeys(root, "",
               {"person", "environment", "environment_changes", "demand", "drinks", "drink_every",
                "ad_libitum", "duration_s", "motion"});
@@ -188,7 +197,7 @@ Scenario parseScenario(const YAML::Node& root, const std::string& source) {
       s.demand.push_back(readDemand(r, demand[i], Reader::index("demand", i)));
     }
   }
-  s.duration_s = r.positive(r.child(root, "", "duration_s", true), "duration_s");
+  s.duration_s = r.number(r.child(root, "", "duration_s", true), "duration_s");
   if (YAML::Node drinks = r.child(root, "", "drinks", false)) {
     if (!drinks.IsSequence()) r.fail("drinks", "expected a list");
     for (size_t i = 0; i < drinks.size(); ++i) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dhsim builds against, when they are missing. Idempotent; run as
-# root (or with sudo available) on a fresh machine.
+# root (or with sudo available) on a fresh machine. --sanitizers adds clang and its sanitizer and
+# libFuzzer runtime (scripts/test-sanitized.sh, scripts/fuzz.sh).
 set -euo pipefail
 
 packages=(
@@ -13,6 +14,9 @@ packages=(
   # collocation KKT, Ipopt's linear algebra took 2.2x less time (0.42 -> 0.19 s per iteration).
   libopenblas0-serial
 )
+if [ "${1:-}" = "--sanitizers" ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

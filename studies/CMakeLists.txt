@@ -1,6 +1,7 @@
 add_library(dhsim_studies
   avatar_summary.cpp
   avatar_command.cpp
+  command_line.cpp
   endurance_command.cpp
   lever_command.cpp
   lever_results.cpp
@@ -9,6 +10,7 @@ add_library(dhsim_studies
   posture_command.cpp
   grasp_analysis.cpp
   grasp_command.cpp
+  input_ranges.cpp
   reach_command.cpp
   zone_differentiation.cpp
   zone_writers.cpp
@@ -23,7 +25,7 @@ add_library(dhsim_studies
 target_include_directories(dhsim_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_studies PUBLIC dhsim_engine dhsim_models nlohmann_json::nlohmann_json
   dhsim_controllers dhsim_physiology)
-target_link_libraries(dhsim_studies PRIVATE PkgConfig::PLPLOT)
+target_link_libraries(dhsim_studies PRIVATE PkgConfig::PLPLOT CLI11::CLI11)
 target_compile_definitions(dhsim_studies PRIVATE DHSIM_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 dhsim_warnings(dhsim_studies)
 

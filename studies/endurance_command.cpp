@@ -8,6 +8,7 @@
 
 #include "physiology/endurance.h"
 #include "physiology/joint_group.h"
+#include "studies/input_ranges.h"
 
 namespace dhsim::studies {
 namespace {
@@ -36,10 +37,15 @@ WorkRest parseWorkRest(const std::string& text) {
   WorkRest wr;
   wr.work_s = parseSeconds(text.substr(0, comma), text, "WORK_S");
   wr.rest_s = parseSeconds(text.substr(comma + 1), text, "REST_S");
-  if (wr.work_s <= 0.0)
-    throw std::invalid_argument("--rest = '" + text + "': WORK_S must be > 0 s");
-  if (wr.rest_s < 0.0)
-    throw std::invalid_argument("--rest = '" + text + "': REST_S must be >= 0 s");
+  for (const auto& [name, value] : {std::pair{"work", wr.work_s}, std::pair{"rest", wr.rest_s}}) {
+    const std::string violation =
+        commandLineRanges().violation(std::string("endurance --rest ") + name, value);
+    if (!violation.empty()) {
+      throw std::invalid_argument("--rest = '" + text +
+                                  "': " + (std::string(name) == "work" ? "WORK_S " : "REST_S ") +
+                                  violation);
+    }
+  }
   return wr;
 }
 

@@ -4,6 +4,7 @@
 
 #include "models/avatar_scaling.h"
 #include "models/yaml_reader.h"
+#include "studies/input_ranges.h"
 
 namespace dhsim::studies {
 namespace {
@@ -33,7 +34,7 @@ engine::MeasureWeights measureWeights(const std::string& measure, const std::str
 ErgonomicsScenario loadErgonomicsScenario(const std::string& path_or_name) {
   const std::string builtin = builtinScenarioPath(path_or_name);
   const std::string path = builtin.empty() ? path_or_name : builtin;
-  Reader r(path);
+  Reader r(path, &ergonomicsScenarioRanges());
   const YAML::Node root = loadScenarioYaml(path, "cab, cab-reach, lever-grasp");
   r.checkKeys(root, "",
               {"name", "avatar", "seated", "seat", "locked", "targets", "directions", "measure",
@@ -135,10 +136,12 @@ ErgonomicsScenario loadErgonomicsScenario(const std::string& path_or_name) {
     if (!res.IsSequence() || res.size() != 3) r.fail("reach.resolution", "expected [nx, ny, nz]");
     for (int a = 0; a < 3; ++a) {
       spec.resolution[a] = r.integer(res[a], Reader::index("reach.resolution", a));
-      if (spec.resolution[a] < 1 || spec.resolution[a] > 200)
-        r.fail(Reader::index("reach.resolution", a),
-               "= " + std::to_string(spec.resolution[a]) + ": must be in [1, 200]");
     }
+    const long points =
+        static_cast<long>(spec.resolution[0]) * spec.resolution[1] * spec.resolution[2];
+    if (points > kMaxZonePoints)
+      r.fail("reach.resolution", "makes " + std::to_string(points) + " grid points, more than " +
+                                     std::to_string(kMaxZonePoints));
     for (int a = 0; a < 3; ++a) {
       const bool flat = spec.resolution[a] == 1;
       if (!(spec.upper_G_m[a] > spec.lower_G_m[a]) &&
@@ -159,7 +162,6 @@ ErgonomicsScenario loadErgonomicsScenario(const std::string& path_or_name) {
     }
     if (reach["threads"]) {
       spec.threads = r.integer(reach["threads"], "reach.threads");
-      if (spec.threads < 1 || spec.threads > 64) r.fail("reach.threads", "must be in [1, 64]");
     }
     sc.reach = spec;
   }

@@ -30,10 +30,16 @@ int runGraspCommand(const GraspCommandOptions& o, std::ostream& out, std::ostrea
                             (sc.avatar.hands ? "" : " (finger points need avatar.hands: true)"));
       contacts.push_back({point, force});
     }
+    ResultFolder folder(o.out_dir);
     const engine::PostureSolution posture =
         engine::predictPosture(avatar, scenarioProblem(*model, sc));
     if (posture.status == engine::PostureStatus::Failed) {
-      err << "dhsim grasp: failed: no posture (" << posture.solver_status << ")\n";
+      const std::string message = "no posture (" + posture.solver_status + ")";
+      folder.commitFailure({{"scenario", sc.name},
+                            {"source", sc.source},
+                            {"status", "failed"},
+                            {"message", message}});
+      err << "dhsim grasp: failed: " << message << "\n";
       return 1;
     }
     SimTK::State state = avatar.makeState();
@@ -45,7 +51,9 @@ int runGraspCommand(const GraspCommandOptions& o, std::ostream& out, std::ostrea
     nlohmann::json j;
     j["scenario"] = sc.name;
     j["source"] = sc.source;
+    j["status"] = "completed";
     j["posture"] = postureJson(avatar, posture);
+    j["posture"].erase("solve_time_ms");
     j["threshold_pct"] = sc.grasp->threshold_pct;
     Eigen::Vector3d total_force = Eigen::Vector3d::Zero();
     for (const ContactForce& c : contacts) total_force += c.force_G_N;
@@ -60,7 +68,6 @@ int runGraspCommand(const GraspCommandOptions& o, std::ostream& out, std::ostrea
                             {"warning", l.warning}};
       if (l.warning) j["warnings"].push_back(l.dof);
     }
-    ResultFolder folder(o.out_dir);
     engine::exportPoseGlb(avatar, posture.q, folder.path("posture.glb"));
     folder.writeJson("summary.json", j);
     folder.commit();

@@ -90,11 +90,21 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
     return 2;
   }
 
+  std::optional<ResultFolder> result_folder;
   try {
-    ResultFolder folder(o.out_dir);
+    result_folder.emplace(o.out_dir);
+  } catch (const std::invalid_argument& e) {
+    err << "dhsim lever: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "dhsim lever: failed: " << e.what() << "\n";
+    return 1;
+  }
+  ResultFolder& folder = *result_folder;
+  nlohmann::json summary;
+  try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
                                std::filesystem::copy_options::overwrite_existing);
-    nlohmann::json summary;
     summary["scenario"] = sc.name;
     summary["percentile"] = percentile;
     summary["intervals"] = sc.intervals;
@@ -146,18 +156,18 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
         engine::solveCollocation(*setup->avatar, setup->problem, options);
 
     summary["iterations"] = solution.iterations;
-    summary["solve_time_s"] = solution.wall_s;
+    const nlohmann::json timing = {{"solve_time_s", solution.wall_s}};
     summary["ipopt_status"] = solution.status;
     summary["objective"] = solution.objective;
     summary["max_constraint_violation"] = solution.max_constraint_violation;
     if (!solution.success) return fail("failed", solution.message, nlohmann::json::object());
+    summary["status"] = "solved";
 
     const LeverPathCheck path = checkLeverPath(*setup, sc, solution.trajectory);
     const engine::Trajectory metabolic = metabolicRate(setup->problem, solution.trajectory);
     const VerificationReport report =
         verifySolution(*setup->avatar, setup->problem, solution, VerificationOptions{});
 
-    summary["status"] = "solved";
     // The goal's own value (smoothed, the transcription's quadrature) when it is the goal; the
     // trapezoid of the exact rate otherwise.
     const double trapezoid_J = integrateTrapezoid(metabolic, "metabolic/total_W");
@@ -181,11 +191,21 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
     engine::exportMotionGlb(*setup->avatar, fullMotion(*setup, solution.trajectory),
                             folder.path("motion.glb"));
     writePlots(folder, solution.trajectory, setup->problem.free_dofs);
+    folder.writeJson("timing.json", timing);
     folder.writeJson("summary.json", summary);
     folder.commit();
-    out << summary.dump(2) << "\n";
+    nlohmann::json printed = summary;
+    printed.update(timing);
+    out << printed.dump(2) << "\n";
     return 0;
   } catch (const std::exception& e) {
+    summary["status"] = "failed";
+    summary["message"] = e.what();
+    try {
+      folder.commitFailure(summary);
+    } catch (const std::exception& seal) {
+      err << "dhsim lever: " << seal.what() << "\n";
+    }
     err << "dhsim lever: failed: " << e.what() << "\n";
     return 1;
   }

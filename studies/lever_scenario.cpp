@@ -14,6 +14,7 @@
 #include "models/yaml_reader.h"
 #include "physiology/motion_demand.h"
 #include "physiology/person.h"
+#include "studies/input_ranges.h"
 
 namespace dhsim::studies {
 namespace {
@@ -157,7 +158,7 @@ double pathFraction(const std::string& time_law, double s) {
 LeverScenario loadLeverScenario(const std::string& path_or_name) {
   const std::string builtin = leverScenarioPath(path_or_name);
   const std::string path = builtin.empty() ? path_or_name : builtin;
-  Reader r(path);
+  Reader r(path, &leverScenarioRanges());
   const YAML::Node root = loadScenarioYaml(path, "lever");
   r.checkKeys(
       root, "",
@@ -273,6 +274,9 @@ LeverScenario loadLeverScenario(const std::string& path_or_name) {
     if (!ipopt.IsMap()) r.fail("solver.ipopt", "expected a mapping option: value");
     for (const auto& item : ipopt) {
       const std::string key = item.first.as<std::string>();
+      double number = 0.0;
+      if (YAML::convert<double>::decode(item.second, number))
+        r.number(item.second, "solver.ipopt." + key);
       sc.ipopt_options[key] = r.text(item.second, "solver.ipopt." + key);
     }
   }

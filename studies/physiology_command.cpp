@@ -314,6 +314,7 @@ nlohmann::json summarize(const physiology::PhysiologyResult& result,
   const double duration_s = last.t_s - samples.front().t_s;
   nlohmann::json j;
   j["scenario"] = source;
+  j["status"] = "completed";
   j["duration_s"] = duration_s;
   const double energy_kJ = last.energy_kJ - samples.front().energy_kJ;
   const double demand_energy_kJ = last.demand_energy_kJ - samples.front().demand_energy_kJ;
@@ -381,55 +382,64 @@ int runPhysiologyCommand(const PhysiologyCommandOptions& o, std::ostream& out, s
       err << "dhsim physiology: integrating " << hours(scenario.duration_s) << " of " << o.scenario
           << "\n";
     }
-    physiology::SimulationOptions options;
-    options.output_interval_s = outputStep_s(scenario.duration_s);
-    if (!o.quiet) {
-      const std::string total = hours(scenario.duration_s);
-      options.progress = [&err, total](double t_s) {
-        char line[64];
-        std::snprintf(line, sizeof line, "%.2f / %s", t_s / 3600.0, total.c_str());
-        err << "dhsim physiology: simulated " << line << std::endl;
-      };
-    }
-    const auto start = std::chrono::steady_clock::now();
-    const physiology::PhysiologyResult result = physiology::simulatePhysiology(scenario, options);
-    const double wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (result.samples.empty()) throw std::runtime_error("the simulation returned no samples");
-    if (!o.quiet) {
-      char wall[32];
-      std::snprintf(wall, sizeof wall, "%.3f s", wall_s);
-      err << "dhsim physiology: simulated " << hours(result.samples.back().t_s) << " in " << wall
-          << " (" << result.steps << " steps, " << result.rhs_evaluations
-          << " right-hand-side evaluations)\n";
-      for (const auto& e : result.events)
-        err << "dhsim physiology: event " << e.name << " at " << e.t_s << " s (" << hours(e.t_s)
-            << ")\n";
-    }
-
-    const engine::Trajectory timeline = toTrajectory(result.samples);
-    const nlohmann::json summary = summarize(result, scenario, o.scenario);
     ResultFolder folder(o.out_dir);
-    engine::writeSto(timeline, folder.path("physiology.sto"), {}, "physiology",
-                     {{"scenario", o.scenario}});
-    writePlots(timeline, folder);
-    folder.writeJson("summary.json", summary);
-    folder.commit();
+    try {
+      physiology::SimulationOptions options;
+      options.output_interval_s = outputStep_s(scenario.duration_s);
+      if (!o.quiet) {
+        const std::string total = hours(scenario.duration_s);
+        options.progress = [&err, total](double t_s) {
+          char line[64];
+          std::snprintf(line, sizeof line, "%.2f / %s", t_s / 3600.0, total.c_str());
+          err << "dhsim physiology: simulated " << line << std::endl;
+        };
+      }
+      const auto start = std::chrono::steady_clock::now();
+      const physiology::PhysiologyResult result = physiology::simulatePhysiology(scenario, options);
+      const double wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (result.samples.empty()) throw std::runtime_error("the simulation returned no samples");
+      if (!o.quiet) {
+        char wall[32];
+        std::snprintf(wall, sizeof wall, "%.3f s", wall_s);
+        err << "dhsim physiology: simulated " << hours(result.samples.back().t_s) << " in " << wall
+            << " (" << result.steps << " steps, " << result.rhs_evaluations
+            << " right-hand-side evaluations)\n";
+        for (const auto& e : result.events)
+          err << "dhsim physiology: event " << e.name << " at " << e.t_s << " s (" << hours(e.t_s)
+              << ")\n";
+      }
 
-    char line[320];
-    std::snprintf(line, sizeof line,
-                  "%.2f h, %.1f kcal aerobic (%.1f kcal demanded), water loss %.2f L (body "
-                  "mass -%.2f %%), peak core %.2f C, peak HR %.0f bpm, mean VO2 %.2f L/min, %zu "
-                  "events\n",
-                  summary["duration_s"].get<double>() / 3600.0,
-                  summary["energy_kcal"].get<double>(), summary["demand_energy_kcal"].get<double>(),
-                  summary["water_loss_L"].get<double>(),
-                  summary["body_mass_loss_pct"].get<double>(),
-                  summary["peak_core_temp_C"].get<double>(), summary["peak_hr_bpm"].get<double>(),
-                  summary["mean_vo2_L_min"].get<double>(), result.events.size());
-    out << o.scenario << ": " << line << "wrote " << o.out_dir
-        << "/{physiology.sto, *.png, summary.json}\n";
-    return 0;
+      const engine::Trajectory timeline = toTrajectory(result.samples);
+      const nlohmann::json summary = summarize(result, scenario, o.scenario);
+      folder.writeJson("timing.json", {{"wall_s", wall_s}});
+      engine::writeSto(timeline, folder.path("physiology.sto"), {}, "physiology",
+                       {{"scenario", o.scenario}});
+      writePlots(timeline, folder);
+      folder.writeJson("summary.json", summary);
+      folder.commit();
+
+      char line[320];
+      std::snprintf(
+          line, sizeof line,
+          "%.2f h, %.1f kcal aerobic (%.1f kcal demanded), water loss %.2f L (body "
+          "mass -%.2f %%), peak core %.2f C, peak HR %.0f bpm, mean VO2 %.2f L/min, %zu "
+          "events\n",
+          summary["duration_s"].get<double>() / 3600.0, summary["energy_kcal"].get<double>(),
+          summary["demand_energy_kcal"].get<double>(), summary["water_loss_L"].get<double>(),
+          summary["body_mass_loss_pct"].get<double>(), summary["peak_core_temp_C"].get<double>(),
+          summary["peak_hr_bpm"].get<double>(), summary["mean_vo2_L_min"].get<double>(),
+          result.events.size());
+      out << o.scenario << ": " << line << "wrote " << o.out_dir
+          << "/{physiology.sto, *.png, summary.json}\n";
+      return 0;
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::exception& e) {
+      folder.commitFailure({{"scenario", o.scenario}, {"status", "failed"}, {"message", e.what()}});
+      err << "dhsim physiology: failed: " << e.what() << "\n";
+      return 1;
+    }
   } catch (const std::invalid_argument& e) {
     err << "dhsim physiology: error: " << e.what() << "\n";
     return 2;

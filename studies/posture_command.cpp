@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "engine/gltf_export.h"
 #include "engine/posture_prediction.h"
 #include "studies/ergonomics_scenario.h"
+#include "studies/input_ranges.h"
 #include "studies/result_folder.h"
 
 namespace dhsim::studies {
@@ -36,7 +38,8 @@ engine::PostureTarget parseTarget(const std::string& text) {
       throw bad("'" + item + "' is not a number");
     }
     if (used != item.size()) throw bad("'" + item + "' is not a number");
-    if (!std::isfinite(v)) throw bad("coordinate '" + item + "' must be finite");
+    const std::string violation = commandLineRanges().violation("posture --target", v);
+    if (!violation.empty()) throw bad("coordinate " + violation);
     t.position_G_m[i++] = v;
   }
   if (i != 3) throw bad("fewer than three coordinates");
@@ -143,6 +146,8 @@ int runPostureCommand(const PostureCommandOptions& o, std::ostream& out, std::os
     auto model = buildAvatarModel(sc.avatar);
     const engine::AvatarSystem avatar(model);
     const engine::PostureProblem problem = scenarioProblem(*model, sc);
+    std::optional<ResultFolder> folder;
+    if (o.out_dir) folder.emplace(*o.out_dir);
     const engine::PostureSolution solution = engine::predictPosture(avatar, problem);
 
     nlohmann::json j = postureJson(avatar, solution);
@@ -152,18 +157,29 @@ int runPostureCommand(const PostureCommandOptions& o, std::ostream& out, std::os
     j["stature_m"] = model->body().stature_m;
     j["mass_kg"] = model->body().mass_kg;
     j["seated"] = sc.seated;
+    const nlohmann::json timing = {{"solve_time_ms", j["solve_time_ms"]}};
+    j.erase("solve_time_ms");
     if (solution.status == engine::PostureStatus::Failed) {
+      const std::string message =
+          "the optimizer stopped without a posture (" + solution.solver_status + ")";
+      if (folder) {
+        nlohmann::json failed = {{"scenario", sc.name},
+                                 {"source", sc.source},
+                                 {"status", "failed"},
+                                 {"message", message}};
+        folder->commitFailure(failed);
+      }
       out << (o.json ? j.dump(2) + "\n" : formatTable(avatar, solution));
-      err << "dhsim posture: failed: the optimizer stopped without a posture (" +
-                 solution.solver_status + ")\n";
+      err << "dhsim posture: failed: " << message << "\n";
       return 1;
     }
-    if (o.out_dir) {
-      ResultFolder folder(*o.out_dir);
-      engine::exportPoseGlb(avatar, solution.q, folder.path("posture.glb"));
-      folder.writeJson("summary.json", j);
-      folder.commit();
+    if (folder) {
+      engine::exportPoseGlb(avatar, solution.q, folder->path("posture.glb"));
+      folder->writeJson("timing.json", timing);
+      folder->writeJson("summary.json", j);
+      folder->commit();
     }
+    j.update(timing);
     out << (o.json ? j.dump(2) + "\n" : formatTable(avatar, solution));
     if (!o.json && o.out_dir) out << "wrote " << *o.out_dir << "/{summary.json, posture.glb}\n";
     return 0;

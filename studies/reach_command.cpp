@@ -34,6 +34,7 @@ int runReachCommand(const ReachCommandOptions& o, std::ostream& out, std::ostrea
     for (int a = 0; a < 3; ++a) grid.resolution[a] = sc.reach->resolution[a];
     grid.measures = sc.reach->measures;
     grid.threads = sc.reach->threads;
+    ResultFolder folder(o.out_dir);
     int last_pct = -1;
     const ZoneResult z = differentiateZone(model, base, grid, [&](int done, int total) {
       const int pct = 100 * done / total;
@@ -48,6 +49,7 @@ int runReachCommand(const ReachCommandOptions& o, std::ostream& out, std::ostrea
     nlohmann::json j;
     j["scenario"] = sc.name;
     j["source"] = sc.source;
+    j["status"] = "completed";
     j["point"] = grid.point;
     j["points"] = static_cast<int>(z.points_G_m.size());
     j["reachable"] = z.reachable_count;
@@ -60,9 +62,7 @@ int runReachCommand(const ReachCommandOptions& o, std::ostream& out, std::ostrea
           std::isfinite(z.max_value[m]) ? nlohmann::json(z.max_value[m]) : nlohmann::json(nullptr);
     j["stature_m"] = model->body().stature_m;
     j["threads"] = grid.threads;
-    j["time_s"] = z.time_s;
-
-    ResultFolder folder(o.out_dir);
+    const nlohmann::json timing = {{"time_s", z.time_s}};
     writeZoneCsv(z, folder.path("points.csv"));
     writeZoneVti(z, folder.path("zone.vti"));
     for (size_t m = 0; m < z.measures.size(); ++m) {
@@ -72,8 +72,10 @@ int runReachCommand(const ReachCommandOptions& o, std::ostream& out, std::ostrea
                       sc.name + ": " + grid.point + " " + z.measures[m]);
       }
     }
+    folder.writeJson("timing.json", timing);
     folder.writeJson("summary.json", j);
     folder.commit();
+    j.update(timing);
     out << j.dump(2) << "\n";
     return 0;
   } catch (const ScenarioError& e) {

@@ -83,6 +83,25 @@ std::shared_ptr<const engine::Controller> makeController(const engine::AvatarSys
   return nullptr;
 }
 
+/// Refuses an initial posture outside the joint limits unless the scenario allows it.
+void checkInitialPosture(const models::AvatarModel& model, const SimulationScenario& sc,
+                         const Eigen::VectorXd& q0) {
+  if (sc.beyond_limits) return;
+  for (const auto& [dof, value] : sc.posture) {
+    const models::DhFrame& f = model.frames()[model.findFrame(dof)];
+    const double q = q0[f.dof];
+    if (q >= f.lower && q <= f.upper) continue;
+    const double scale = f.type == models::JointType::Revolute ? 1.0 / kDegToRad : 1.0;
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  ": initial.posture.%s = %g %s: outside the joint's limits [%g, %g] (set "
+                  "initial.beyond_limits: true to start there on purpose)",
+                  dof.c_str(), value, f.type == models::JointType::Revolute ? "deg" : "m",
+                  f.lower * scale, f.upper * scale);
+    throw ScenarioError(sc.source + text);
+  }
+}
+
 }  // namespace
 
 int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -99,6 +118,7 @@ int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::
 
     Eigen::VectorXd q0 =
         valuesFor(*model, sc.posture, "initial.posture", sc.source, model->neutralPosture());
+    checkInitialPosture(*model, sc, q0);
     const Eigen::VectorXd u0 = valuesFor(*model, sc.speeds, "initial.speeds", sc.source,
                                          Eigen::VectorXd::Zero(model->numDofs()));
     const int tz = model->findFrame("pelvis_tz");
@@ -111,64 +131,76 @@ int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::
     }
     avatar.setExternalLoads(loads);
 
-    SimTK::State state = avatar.makeState();
-    avatar.setQ(state, q0);
-    avatar.setU(state, u0);
-    engine::SimulationOptions sim = sc.simulation;
-    double next_progress = 0.0;
-    if (!o.quiet) {
-      sim.progress = [&](double t) {
-        if (t + 1e-9 < next_progress) return;
-        char line[96];
-        std::snprintf(line, sizeof line, "simulate %s: t = %.2f / %.2f s\n", sc.name.c_str(), t,
-                      sim.duration_s);
-        err << line << std::flush;
-        next_progress = t + std::max(0.5, sim.duration_s / 10.0);
-      };
-    }
-    const engine::SimulationResult result = engine::simulate(avatar, state, sim);
-
-    const int n_rows = result.forces.numRows();
-    double grf_z = 0.0;
-    for (int c = 0; c < result.forces.numColumns(); ++c) {
-      const std::string& name = result.forces.columns()[c];
-      if (name.rfind("grf/", 0) == 0 && name.size() > 2 && name.substr(name.size() - 2) == "/z") {
-        grf_z += result.forces.value(n_rows - 1, c);
-      }
-    }
-    SimTK::State final_state = avatar.makeState();
-    const Eigen::VectorXd last = result.states.row(result.states.numRows() - 1);
-    avatar.setQ(final_state, last.head(avatar.numDofs()));
-    const double pelvis_height = model->findPoint("hip_point") >= 0
-                                     ? avatar.pointPosition(final_state, "hip_point").z()
-                                     : NAN;
-
+    ResultFolder folder(o.out_dir);
     nlohmann::json j;
     j["scenario"] = sc.name;
     j["source"] = sc.source;
     j["dof"] = avatar.numDofs();
+    engine::SimulationOptions sim = sc.simulation;
     j["integrator"] = engine::toString(sim.integrator);
     j["contact_spheres"] = avatar.numContactSpheres();
-    j["simulated_s"] = result.simulated_s;
-    j["wall_s"] = result.wall_s;
-    j["real_time_factor"] = result.simulated_s / result.wall_s;
-    j["steps"] = result.steps;
-    j["final_pelvis_height_m"] = pelvis_height;
-    j["final_vertical_grf_N"] = grf_z;
-    j["body_weight_N"] = avatar.bodyWeight_N();
-    j["end_reason"] = result.end_reason;
-    j["max_limit_violation_Nm"] = result.max_limit_violation_Nm;
-    j["saturated_dofs"] = result.saturated_dofs;
+    try {
+      SimTK::State state = avatar.makeState();
+      avatar.setQ(state, q0);
+      avatar.setU(state, u0);
+      double next_progress = 0.0;
+      if (!o.quiet) {
+        sim.progress = [&](double t) {
+          if (t + 1e-9 < next_progress) return;
+          char line[96];
+          std::snprintf(line, sizeof line, "simulate %s: t = %.2f / %.2f s\n", sc.name.c_str(), t,
+                        sim.duration_s);
+          err << line << std::flush;
+          next_progress = t + std::max(0.5, sim.duration_s / 10.0);
+        };
+      }
+      const engine::SimulationResult result = engine::simulate(avatar, state, sim);
 
-    ResultFolder folder(o.out_dir);
-    const auto angular = engine::angularColumns(*model);
-    engine::writeSto(result.states, folder.path("states.sto"), angular, "states");
-    engine::writeSto(result.forces, folder.path("forces.sto"), angular, "forces");
-    engine::exportMotionGlb(avatar, result.states, folder.path("motion.glb"));
-    folder.writeJson("summary.json", j);
-    folder.commit();
-    out << j.dump(2) << "\n";
-    return 0;
+      const int n_rows = result.forces.numRows();
+      double grf_z = 0.0;
+      for (int c = 0; c < result.forces.numColumns(); ++c) {
+        const std::string& name = result.forces.columns()[c];
+        if (name.rfind("grf/", 0) == 0 && name.size() > 2 && name.substr(name.size() - 2) == "/z") {
+          grf_z += result.forces.value(n_rows - 1, c);
+        }
+      }
+      SimTK::State final_state = avatar.makeState();
+      const Eigen::VectorXd last = result.states.row(result.states.numRows() - 1);
+      avatar.setQ(final_state, last.head(avatar.numDofs()));
+      const double pelvis_height = model->findPoint("hip_point") >= 0
+                                       ? avatar.pointPosition(final_state, "hip_point").z()
+                                       : NAN;
+
+      j["status"] = "completed";
+      j["simulated_s"] = result.simulated_s;
+      j["steps"] = result.steps;
+      j["final_pelvis_height_m"] = pelvis_height;
+      j["final_vertical_grf_N"] = grf_z;
+      j["body_weight_N"] = avatar.bodyWeight_N();
+      j["end_reason"] = result.end_reason;
+      j["max_limit_violation_Nm"] = result.max_limit_violation_Nm;
+      j["saturated_dofs"] = result.saturated_dofs;
+
+      const nlohmann::json timing = {{"wall_s", result.wall_s},
+                                     {"real_time_factor", result.simulated_s / result.wall_s}};
+      const auto angular = engine::angularColumns(*model);
+      engine::writeSto(result.states, folder.path("states.sto"), angular, "states");
+      engine::writeSto(result.forces, folder.path("forces.sto"), angular, "forces");
+      engine::exportMotionGlb(avatar, result.states, folder.path("motion.glb"));
+      folder.writeJson("timing.json", timing);
+      folder.writeJson("summary.json", j);
+      folder.commit();
+      nlohmann::json printed = j;
+      printed.update(timing);
+      out << printed.dump(2) << "\n";
+      return 0;
+    } catch (const std::exception& e) {
+      j["status"] = "failed";
+      j["message"] = e.what();
+      folder.commitFailure(j);
+      err << "dhsim simulate: failed: " << e.what() << "\n";
+      return 1;
+    }
   } catch (const ScenarioError& e) {
     err << "dhsim simulate: error: " << e.what() << "\n";
     return 2;

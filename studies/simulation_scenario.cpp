@@ -8,6 +8,7 @@
 #include "models/avatar_model.h"
 #include "models/avatar_scaling.h"
 #include "models/yaml_reader.h"
+#include "studies/input_ranges.h"
 
 namespace dhsim::studies {
 namespace {
@@ -106,7 +107,7 @@ std::string builtinScenarioPath(const std::string& name) {
 }
 
 AvatarChoice readAvatarChoice(const std::string& file, const YAML::Node& avatar) {
-  const Reader r(file);
+  const Reader r(file, &avatarSectionRanges());
   const YAML::Node node = avatar ? avatar : YAML::Node(YAML::NodeType::Map);
   AvatarChoice out;
   r.checkKeys(node, "avatar", {"model", "hands", "sex", "percentile", "stature", "mass"});
@@ -161,7 +162,7 @@ std::shared_ptr<const models::AvatarModel> buildAvatarModel(const AvatarChoice& 
 SimulationScenario loadScenario(const std::string& path_or_name) {
   const std::string builtin = builtinScenarioPath(path_or_name);
   const std::string path = builtin.empty() ? path_or_name : builtin;
-  Reader r(path);
+  Reader r(path, &simulationScenarioRanges());
   const YAML::Node root = loadScenarioYaml(path, "stand, drop");
   r.checkKeys(root, "",
               {"name", "avatar", "equipment", "loads", "contact", "passive", "initial",
@@ -238,7 +239,9 @@ SimulationScenario loadScenario(const std::string& path_or_name) {
   if (YAML::Node c = r.child(root, "", "contact", false)) readContact(r, c, sc.contact);
   if (YAML::Node p = r.child(root, "", "passive", false)) readPassive(r, p, sc.passive);
   if (YAML::Node init = r.child(root, "", "initial", false)) {
-    r.checkKeys(init, "initial", {"height_offset", "posture", "speeds"});
+    r.checkKeys(init, "initial", {"height_offset", "posture", "speeds", "beyond_limits"});
+    if (YAML::Node b = r.child(init, "initial", "beyond_limits", false))
+      sc.beyond_limits = r.boolean(b, "initial.beyond_limits");
     if (YAML::Node h = r.child(init, "initial", "height_offset", false))
       sc.height_offset_m = r.number(h, "initial.height_offset");
     if (YAML::Node p = r.child(init, "initial", "posture", false))
@@ -289,6 +292,22 @@ SimulationScenario loadScenario(const std::string& path_or_name) {
     section.positive("report_interval", o.report_interval_s);
     section.number("fall_height", o.fall_height_m);
     section.positive("saturation_limit", o.saturation_limit_s);
+  }
+  // The work and memory a run will take, bounded before it starts.
+  const double reports = sc.simulation.duration_s / sc.simulation.report_interval_s;
+  if (reports > kMaxReportedStates) {
+    r.fail("simulation.report_interval",
+           "= " + Reader::format(sc.simulation.report_interval_s) + " s over duration " +
+               Reader::format(sc.simulation.duration_s) + " s makes " + Reader::format(reports) +
+               " reported states, more than " + Reader::format(kMaxReportedStates));
+  }
+  const double steps = sc.simulation.duration_s / sc.simulation.fixed_step_s;
+  if (sc.simulation.integrator == engine::IntegratorKind::SemiExplicitEuler &&
+      steps > kMaxFixedSteps) {
+    r.fail("simulation.fixed_step",
+           "= " + Reader::format(sc.simulation.fixed_step_s) + " s over duration " +
+               Reader::format(sc.simulation.duration_s) + " s makes " + Reader::format(steps) +
+               " steps, more than " + Reader::format(kMaxFixedSteps));
   }
   return sc;
 }

@@ -12,8 +12,10 @@
 //                                               # piecewise linear in time, held outside
 //   contact: {feet: true, hands: false, knees: false, elbows: false, stiffness: 1e6, ...}
 //   passive: {enabled: true, stop_frequency: 8, damping_frequency: 2, damping_ratio: 0.5}
-//   initial: {height_offset: 0.02, posture: {knee_flexion_r: 10}, speeds: {pelvis_tx: 1.0}}
-//                                               # deg, deg/s for revolute DOFs; m, m/s otherwise
+//   initial: {height_offset: 0.02, posture: {knee_flexion_r: 10}, speeds: {pelvis_tx: 1.0},
+//             beyond_limits: false}            # deg, deg/s for revolute DOFs; m, m/s otherwise;
+//                                               # a posture outside the joint limits is refused
+//                                               # unless beyond_limits is true
 //   controller: {type: none | posture_hold | torque_playback | tracking, file: motion.sto,
 //                frequency: 2, damping_ratio: 1, support_gain: 1}
 //   simulation: {duration: 5, integrator: rkm | cpodes | semi-explicit-euler, accuracy: 1e-3,
@@ -89,6 +91,7 @@ struct SimulationScenario {
   engine::PassiveJointOptions passive;
   double height_offset_m = 0.0;
   std::map<std::string, double> posture;  ///< DOF -> value in file units (deg or m)
+  bool beyond_limits = false;             ///< the initial posture may lie outside joint limits
   std::map<std::string, double> speeds;   ///< DOF -> deg/s or m/s
   ControllerSpec controller;
   engine::SimulationOptions simulation;

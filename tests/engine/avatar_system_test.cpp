@@ -19,6 +19,42 @@ std::shared_ptr<const models::AvatarModel> model(bool hands, models::Sex sex = m
                           models::presetBody(sex, pct)));
 }
 
+/// Two collocated revolute rows whose axes meet at pi/2 + twist_error (a universal joint when the
+/// right angle is exact).
+std::shared_ptr<const models::AvatarModel> twoAxisJoint(double twist_error) {
+  std::vector<models::DhFrame> frames = {
+      {"flex", models::JointType::Revolute, -1, 0, 0, 0, 0, 0, M_PI / 2 + twist_error, -1, 1, 0, 0},
+      {"abduct", models::JointType::Revolute, 0, 0, 1, 0, 0, 0.4, 0, -1, 1, 0, 0},
+  };
+  models::Segment link;
+  link.name = "link";
+  link.frame = 1;
+  link.mass_kg = 1.0;
+  link.com_m = Eigen::Vector3d(-0.2, 0, 0);
+  link.inertia_kg_m2 = Eigen::Vector3d(1e-3, 0.01, 0.01).asDiagonal();
+  link.proximal_m = Eigen::Vector3d(-0.4, 0, 0);
+  link.radius_m = 0.03;
+  return std::make_shared<const models::AvatarModel>(
+      "two-axis joint", models::BodyDimensions{models::Sex::Male, 1.7, 70.0}, frames,
+      std::vector<models::Segment>{link}, std::vector<models::Point>{},
+      std::vector<models::Branch>{{"arm", -1, {0, 1}, 2}});
+}
+
+TEST(AvatarSystem, AxesNearlyButNotExactlyOrthogonalAreRefusedNotSilentlySplit) {
+  EXPECT_EQ(AvatarSystem(twoAxisJoint(0.0)).numBodies(), 1);  // one universal mobilizer
+  EXPECT_EQ(AvatarSystem(twoAxisJoint(0.3)).numBodies(), 2);  // clearly two pins
+  try {
+    AvatarSystem near(twoAxisJoint(1e-11));
+    ADD_FAILURE() << "axes 1e-11 from orthogonal were accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("rows 'flex' and 'abduct'"), std::string::npos) << what;
+    EXPECT_NE(what.find("cos = 1e-11"), std::string::npos) << what;
+  }
+  // The reference conversion takes them as they are.
+  EXPECT_EQ(AvatarSystem(twoAxisJoint(1e-11), Conversion::PerDof).numBodies(), 2);
+}
+
 TEST(AvatarSystem, MergedTreeUsesCompoundMobilizersWhereExact) {
   const AvatarSystem merged(model(false));
   const AvatarSystem per_dof(model(false), Conversion::PerDof);

@@ -91,6 +91,38 @@ TEST(CollocationProblem, DynamicsBlocksHaveTheTreeSparsityAndThreadsChangeNothin
   EXPECT_EQ(nans, 0);
 }
 
+/// A whole solve on the avatar is the same with one and with two collocation threads: each point's
+/// dynamics and Jacobian block are computed alone, so Ipopt sees the same numbers bit for bit.
+TEST(CollocationProblem, OneAndTwoThreadsGiveTheSameSolution) {
+  const AvatarSystem& avatar = test::builtinSystem(false, Conversion::Merged);
+  OcpProblem p;
+  p.free_dofs = {"shoulder_flexion_r", "elbow_flexion_r", "spine1_flexion"};
+  p.intervals = 4;
+  p.transcription = "hermite-simpson";
+  p.duration_s = 0.6;
+  p.initial_q = {{"shoulder_flexion_r", 0.0}, {"elbow_flexion_r", 0.4}, {"spine1_flexion", 0.0}};
+  p.final_q = {{"shoulder_flexion_r", 0.8}, {"elbow_flexion_r", 0.9}, {"spine1_flexion", 0.1}};
+  p.initial_u =
+      p.final_u = {{"shoulder_flexion_r", 0.0}, {"elbow_flexion_r", 0.0}, {"spine1_flexion", 0.0}};
+  CollocationOptions one;
+  one.ipopt.max_iterations = 60;
+  CollocationOptions two = one;
+  two.threads = 2;
+  const OcpSolution a = solveCollocation(avatar, p, one);
+  const OcpSolution b = solveCollocation(avatar, p, two);
+  ASSERT_GT(a.iterations, 3);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.objective, b.objective);
+  ASSERT_EQ(a.trajectory.numRows(), b.trajectory.numRows());
+  ASSERT_EQ(a.trajectory.columns(), b.trajectory.columns());
+  int differing = 0;
+  for (int r = 0; r < a.trajectory.numRows(); ++r)
+    for (int c = 0; c < a.trajectory.numColumns(); ++c)
+      differing += a.trajectory.value(r, c) != b.trajectory.value(r, c);
+  EXPECT_EQ(differing, 0);
+}
+
 /// Rest to rest over 1 m by minimum T + integral of F^2: the effort of duration T is 12 / T^3, so
 /// the optimum is T* = 36^(1/4) s with cost T* + 12 / T*^3.
 TEST(CollocationProblem, FreeFinalTimeBalancesTimeAgainstEffort) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <string>
 
 #include "engine/ipopt_solver.h"
 
@@ -109,6 +111,44 @@ TEST(IpoptSolver, ProgressCallbackSeesEveryIterationAndCanStop) {
   IpoptOptions bad;
   bad.extra = {{"no_such_option", "1"}};
   EXPECT_THROW(solveWithIpopt(problem, bad), std::invalid_argument);
+}
+
+/// HS071 whose second constraint turns to NaN (or throws) once x1 moves past `threshold`: a model
+/// that breaks part-way through a solve.
+class BrokenHs071 : public Hs071 {
+ public:
+  enum class Fault { Nan, Throw };
+  BrokenHs071(Fault fault, double threshold) : fault_(fault), threshold_(threshold) {}
+  void constraints(const double* x, double* g) override {
+    Hs071::constraints(x, g);
+    if (x[1] < threshold_) return;
+    if (fault_ == Fault::Throw) throw std::runtime_error("the model diverged");
+    g[1] = std::nan("");
+  }
+  std::string constraintName(int j) const override {
+    return j == 1 ? "the sum of squares" : "the product";
+  }
+
+ private:
+  Fault fault_;
+  double threshold_;
+};
+
+TEST(IpoptSolver, ANanFromACallbackIsCaughtAndNamedAtItsSource) {
+  // The solve cannot start and says where the NaN came from.
+  BrokenHs071 always(BrokenHs071::Fault::Nan, -INFINITY);
+  const IpoptResult r = solveWithIpopt(always);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.invalid_number,
+            "NlpProblem::constraints returned nan for the sum of squares at iteration 0");
+}
+
+TEST(IpoptSolver, AnExceptionFromACallbackStopsTheSolveWithItsMessage) {
+  BrokenHs071 problem(BrokenHs071::Fault::Throw, -INFINITY);
+  IpoptResult r;
+  EXPECT_NO_THROW(r = solveWithIpopt(problem));
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.callback_error, "NlpProblem::constraints threw: the model diverged");
 }
 
 }  // namespace

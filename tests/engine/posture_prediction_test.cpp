@@ -432,5 +432,24 @@ TEST(PosturePrediction, BadInputNamesTheField) {
   EXPECT_THROW(predictPosture(arm(), q), std::invalid_argument);
 }
 
+/// A load on the system would enter the potential energy's gradient (inverse dynamics) but not its
+/// value: the predictor refuses it instead of mixing the two.
+TEST(PosturePrediction, ExternalLoadsOnTheSystemAreRefused) {
+  AvatarSystem loaded(test::twoLinkArm());
+  loaded.setExternalLoads({{"tip", [](double) { return Eigen::Vector3d(0, 0, -10); },
+                            [](double) { return Eigen::Vector3d::Zero(); }}});
+  PostureProblem p;
+  p.targets = {{"tip", Eigen::Vector3d(0.5, 0.5, 0)}};
+  p.weights = {0, 0, 0, 1};
+  try {
+    predictPosture(loaded, p);
+    ADD_FAILURE() << "a loaded system was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("external loads"), std::string::npos) << e.what();
+  }
+  loaded.setExternalLoads({});
+  EXPECT_EQ(predictPosture(loaded, p).status, PostureStatus::Reached);
+}
+
 }  // namespace
 }  // namespace dhsim::engine

@@ -122,13 +122,14 @@ TEST(AvatarFile, NegativeOrNonFiniteMass) {
   const std::string neg =
       editedScaled("negmass.yaml", [](YAML::Node& r) { r["segments"][3]["mass"] = -2.5; });
   expectMentions(errorOf(neg, false),
-                 {neg, "segments[3] (thorax).mass", "-2.5", "must be positive"});
+                 {neg, "segments[3] (thorax).mass", "= -2.5: must lie in [1e-06, 300]"});
   const std::string nan =
       editedScaled("nanmass.yaml", [](YAML::Node& r) { r["segments"][3]["mass"] = ".nan"; });
-  expectMentions(errorOf(nan, false), {nan, "segments[3] (thorax).mass", "must be finite"});
+  expectMentions(errorOf(nan, false),
+                 {nan, "segments[3] (thorax).mass", "= nan: must be a number"});
   const std::string inf =
       editedScaled("infmass.yaml", [](YAML::Node& r) { r["segments"][3]["mass"] = ".inf"; });
-  expectMentions(errorOf(inf, false), {inf, "segments[3] (thorax).mass", "must be finite"});
+  expectMentions(errorOf(inf, false), {inf, "segments[3] (thorax).mass", "= inf: must lie in"});
 }
 
 TEST(AvatarFile, StatureAndMassOutOfRange) {
@@ -148,7 +149,7 @@ TEST(AvatarFile, StatureAndMassOutOfRange) {
   expectMentions(message(std::nan(""), 80), {"stature = nan"});
   const std::string body =
       editedScaled("body.yaml", [](YAML::Node& r) { r["body"]["stature"] = 0.5; });
-  expectMentions(errorOf(body, false), {body, "body", "stature = 0.5 m"});
+  expectMentions(errorOf(body, false), {body, "body.stature = 0.5: must lie in [1, 2.3] m"});
 }
 
 TEST(AvatarFile, NotYamlOrMissing) {

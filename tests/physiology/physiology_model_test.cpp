@@ -91,12 +91,10 @@ TEST(HeatAcclimatization, SweatsMoreAndHasSmallerHeartRateDriftsAtTheSameState) 
   const PhysiologyRates ra = acclimatized.evaluate(0.0, y.data(), nullptr);
   ASSERT_GT(rp.e_req_W_m2, 0.0);
   // The sweat fit binds here (more than the evaporation needs): Mitchell et al. 1976, +30 %.
-  EXPECT_NEAR(ra.sweat_L_s / rp.sweat_L_s, o.acclimatized_sweat_gain, 1e-12);
-  EXPECT_DOUBLE_EQ(o.acclimatized_sweat_gain, 1.3);
+  EXPECT_NEAR(ra.sweat_L_s / rp.sweat_L_s, 1.3, 1e-12);
   // Heart rate target: Swain term equal; drifts 3 bpm/% x 1 % + 10 bpm/C x 1 C, halved.
   const double drift_bpm = 3.0 * 1.0 + 10.0 * (37.8 - 36.8);
-  EXPECT_NEAR(rp.hr_target_bpm - ra.hr_target_bpm,
-              (1.0 - o.acclimatized_hr_drift_factor) * drift_bpm, 1e-9);
+  EXPECT_NEAR(rp.hr_target_bpm - ra.hr_target_bpm, 0.5 * drift_bpm, 1e-9);  // halved
   EXPECT_GT(rp.hr_target_bpm, ra.hr_target_bpm);
 }
 

@@ -182,6 +182,31 @@ TEST(PhysiologySimulation, EnergyIsTheTimeIntegralOfMetabolicRate) {
   EXPECT_NEAR(r.samples.back().energy_kJ, expected_kJ, 1e-6 * expected_kJ);
 }
 
+/// Largest gap over the samples between the reported water deficit and one computed apart from
+/// the model's own bookkeeping: the start deficit, plus the trapezoid integral of the reported
+/// sweat and breath water rates, minus the drinks taken before each sample (a drink at a sample's
+/// time counts from the next sample on).
+double waterBalanceGap_L(const PhysiologyResult& r, double start_deficit_L) {
+  double integral_L = 0.0, worst = 0.0;
+  size_t drink = 0;
+  double drunk_L = 0.0;
+  for (size_t i = 0; i < r.samples.size(); ++i) {
+    const TimelineSample& t = r.samples[i];
+    if (i > 0) {
+      const TimelineSample& p = r.samples[i - 1];
+      integral_L += 0.5 *
+                    (p.sweat_rate_L_h + p.respiratory_water_rate_L_h + t.sweat_rate_L_h +
+                     t.respiratory_water_rate_L_h) /
+                    3600.0 * (t.t_s - p.t_s);
+    }
+    while (drink < r.drinks.size() && r.drinks[drink].time_s < t.t_s)
+      drunk_L += r.drinks[drink++].volume_L;
+    worst =
+        std::max(worst, std::fabs(t.water_deficit_L - (start_deficit_L + integral_L - drunk_L)));
+  }
+  return worst;
+}
+
 TEST(PhysiologySimulation, WaterBalanceClosesOver24HoursWithDrinking) {
   Scenario s;
   s.person = testPerson();
@@ -199,24 +224,18 @@ TEST(PhysiologySimulation, WaterBalanceClosesOver24HoursWithDrinking) {
   }
   s.duration_s = 24 * 3600.0;
   SimulationOptions o;
-  o.output_interval_s = 60.0;  // for the quadrature of the sweat rate below
+  o.output_interval_s = 10.0;  // for the quadrature of the rates
   const PhysiologyResult r = simulatePhysiology(s, o);
-  double worst = 0.0;
-  double sweat_integral_L = 0.0;
-  for (size_t i = 0; i < r.samples.size(); ++i) {
-    const TimelineSample& t = r.samples[i];
-    worst = std::max(worst, std::fabs(t.water_deficit_L -
-                                      (0.2 + t.sweat_L + t.respiratory_water_L - t.drunk_L)));
-    if (i > 0) {
-      const TimelineSample& p = r.samples[i - 1];
-      sweat_integral_L += 0.5 * (p.sweat_rate_L_h + t.sweat_rate_L_h) / 3600.0 * (t.t_s - p.t_s);
-    }
-  }
-  EXPECT_LT(worst, 1e-9);
-  EXPECT_NEAR(r.samples.back().drunk_L, 24 * 0.4, 1e-12);
-  EXPECT_GT(r.samples.back().sweat_L, 1.0);
-  // Trapezoid over 1 min samples of a piecewise-smooth rate: a loose cross-check.
-  EXPECT_NEAR(sweat_integral_L, r.samples.back().sweat_L, 0.05 * r.samples.back().sweat_L);
+  const TimelineSample& end = r.samples.back();
+  EXPECT_NEAR(end.drunk_L, 24 * 0.4, 1e-12);
+  EXPECT_GT(end.sweat_L, 1.0);
+  EXPECT_GT(end.respiratory_water_L, 0.1);
+  // The quadrature of piecewise-smooth rates at 10 s: well within the 0.4 L of one drink and the
+  // breath's share of the day.
+  const double gap_L = waterBalanceGap_L(r, 0.2);
+  std::cout << "[measure] 24 h water balance: largest gap to the integral of the rates " << gap_L
+            << " L (sweat " << end.sweat_L << " L, breath " << end.respiratory_water_L << " L)\n";
+  EXPECT_LT(gap_L, 0.02);
 }
 
 TEST(PhysiologySimulation, ThermoneutralRestKeepsCoreTemperatureWithinPointTwoC) {
@@ -334,7 +353,9 @@ TEST(PhysiologySimulation, AdLibitumDrinkingFollowsItsRule) {
   s.demand = {walk};
   s.duration_s = 8 * 3600.0;
   s.ad_libitum = AdLibitumDrinking{900.0, 0.5, 0.3};
-  const PhysiologyResult r = simulatePhysiology(s);
+  SimulationOptions o;
+  o.output_interval_s = 10.0;  // for the quadrature of the water balance
+  const PhysiologyResult r = simulatePhysiology(s, o);
   ASSERT_FALSE(r.drinks.empty());
   double total_L = 0.0;
   size_t k = 0;
@@ -348,7 +369,7 @@ TEST(PhysiologySimulation, AdLibitumDrinkingFollowsItsRule) {
   }
   const TimelineSample& end = r.samples.back();
   EXPECT_NEAR(end.drunk_L, total_L, 1e-12);
-  EXPECT_NEAR(end.water_deficit_L, end.sweat_L + end.respiratory_water_L - total_L, 1e-9);
+  EXPECT_LT(waterBalanceGap_L(r, 0.0), 0.02);
   EXPECT_LT(end.water_deficit_L, 0.5 + 0.3);
   EXPECT_EQ(findEvent(r, "body_mass_loss"), nullptr);
 }

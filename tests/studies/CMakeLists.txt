@@ -8,5 +8,7 @@ dhsim_add_test(dhsim_studies_tests
     posture_command_test.cpp
     zone_differentiation_test.cpp
     grasp_analysis_test.cpp
+    result_folder_test.cpp
+    input_ranges_test.cpp
   LIBS dhsim_studies dhsim_test_support nlohmann_json::nlohmann_json assimp::assimp)
 add_dependencies(dhsim_studies_tests dhsim)

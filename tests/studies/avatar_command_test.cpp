@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "tests/studies/dhsim_runner.h"
 
@@ -81,8 +82,8 @@ TEST(AvatarCommand, BadInputGetsAClearMessageAndNoResults) {
          "  - {name: a, parent: nowhere, rows: [{name: j, type: revolute, theta: 0, "
          "d: 0, a: 0, alpha: 0, lower: -1, upper: 1, neutral: 0, stiffness: 0}]}\n";
   const Case cases[] = {
-      {"avatar --stature 3 --mass 70", "stature = 3 m"},
-      {"avatar --stature 1.8 --mass 400", "mass = 400 kg"},
+      {"avatar --stature 3 --mass 70", "--stature: 3 is outside [1, 2.3] m"},
+      {"avatar --stature 1.8 --mass 400", "--mass: 400 is outside [20, 250] kg"},
       {"avatar --stature 1.8", "--stature and --mass go together"},
       {"avatar --percentile 40", "percentile = 40"},
       {"avatar --sex other", "--sex = 'other'"},
@@ -118,8 +119,32 @@ TEST(SimulateCommand, BuiltInStandWritesItsResults) {
   EXPECT_NEAR(weight, 76.5 * 9.80665, 1e-6);
   EXPECT_NEAR(j["final_vertical_grf_N"].get<double>(), weight, 0.01 * weight);
   EXPECT_GT(j["final_pelvis_height_m"].get<double>(), 0.85);
-  for (const char* key : {"wall_s", "real_time_factor", "steps"})
-    EXPECT_GT(j[key].get<double>(), 0.0) << key;
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_GT(j["steps"].get<int>(), 0);
+  const nlohmann::json timing = nlohmann::json::parse(std::ifstream(dir / "timing.json"));
+  for (const char* key : {"wall_s", "real_time_factor"}) {
+    EXPECT_GT(timing[key].get<double>(), 0.0) << key;
+    EXPECT_FALSE(j.contains(key)) << key << " would make summary.json differ between runs";
+  }
+}
+
+std::string fileBytes(const std::filesystem::path& file) {
+  std::ifstream is(file, std::ios::binary);
+  std::ostringstream os;
+  os << is.rdbuf();
+  return os.str();
+}
+
+/// The same scenario twice gives byte-identical summary.json and .sto files.
+TEST(SimulateCommand, TheSameInputGivesByteIdenticalResults) {
+  const auto a = freshDir("same_a"), b = freshDir("same_b");
+  ASSERT_EQ(dhsim("simulate --scenario drop --quiet --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(dhsim("simulate --scenario drop --quiet --out " + b.string()).exit_code, 0);
+  for (const char* f : {"summary.json", "states.sto", "forces.sto"}) {
+    const std::string first = fileBytes(a / f);
+    EXPECT_FALSE(first.empty()) << f;
+    EXPECT_TRUE(first == fileBytes(b / f)) << f << " differs between two runs";
+  }
 }
 
 TEST(SimulateCommand, BuiltInDropFallsOntoKneesHandsAndElbows) {
@@ -145,11 +170,11 @@ TEST(SimulateCommand, BadScenarioNamesTheFieldAndWritesNothing) {
     std::string yaml, expect;
   };
   const Case cases[] = {
-      {"simulation: {duration: -1}\n", "simulation.duration: = -1: must be positive"},
+      {"simulation: {duration: -1}\n", "simulation.duration = -1: must lie in [0.001, 86400] s"},
       {"simulation: {integrator: leapfrog}\n", "simulation.integrator"},
       {"controller: {type: telepathy}\n", "controller.type: 'telepathy'"},
       {"controller: {type: tracking}\n", "controller.file: missing field"},
-      {"avatar: {stature: 2.9, mass: 80}\n", "stature = 2.9 m"},
+      {"avatar: {stature: 2.9, mass: 80}\n", "avatar.stature = 2.9: must lie in [1, 2.3] m"},
       {"contact: {feet: maybe}\n", "contact.feet: 'maybe' is not true or false"},
       {"initial: {posture: {tail: 10}}\n", "initial.posture.tail: unknown DOF"},
       {"equipment: [{name: pack, segment: wing, mass: 10, point: hip_point}]\n",

@@ -113,7 +113,8 @@ TEST(LeverCommand, CoarseLeverIsSolvedAndWritesEveryFile) {
   EXPECT_EQ(s["percentile"], 50);
   EXPECT_EQ(s["free_dofs"], 30);
   EXPECT_GT(s["iterations"].get<int>(), 0);
-  EXPECT_GT(s["solve_time_s"].get<double>(), 0.0);
+  EXPECT_FALSE(s.contains("solve_time_s"));  // timing.json: summary.json is the same every run
+  EXPECT_GT(readJson(c.dir / "timing.json")["solve_time_s"].get<double>(), 0.0);
   // At least the basal rate over the 2 s; the arm works against gravity and the handle on top.
   const double basal_W = s["basal_rate_W"].get<double>();
   EXPECT_GT(basal_W, 50.0);
@@ -239,8 +240,20 @@ TEST(LeverCommand, ReplayInTheForwardSimulatorTracksTheSolution) {
   std::cout << "[measure] coarse lever open-loop replay: within 5 deg for " << o["within_window_s"]
             << " s, max error " << o["max_joint_error_deg"] << " deg\n";
   EXPECT_EQ(o["mode"], "open-loop");
-  EXPECT_GE(o["within_window_s"].get<double>(), 0.0);
-  EXPECT_LE(o["within_window_s"].get<double>(), 2.0 + 1e-9);
+  // The window against the replay's own errors: a replay that left the window has an error beyond
+  // it (its last report) and stopped before the end; one that stayed has none and ran to the end.
+  const double window_deg = o["window_deg"].get<double>();
+  const double within_s = o["within_window_s"].get<double>();
+  const double duration_s = o["duration_s"].get<double>();
+  if (o["end_reason"] == "left the window") {
+    EXPECT_GT(o["max_joint_error_deg"].get<double>(), window_deg);
+    EXPECT_LT(within_s, duration_s);
+  } else {
+    EXPECT_EQ(o["end_reason"], "duration");
+    EXPECT_LE(o["max_joint_error_deg"].get<double>(), window_deg);
+    EXPECT_NEAR(within_s, duration_s, 1e-9);
+  }
+  EXPECT_GE(within_s, 0.0);
   // Without feedback the replay drifts at least as far as with it.
   EXPECT_GE(o["max_joint_error_deg"].get<double>(), again["max_joint_error_deg"].get<double>());
 }
@@ -265,6 +278,30 @@ TEST(LeverCommand, HandleOutOfReachFailsNamingThePoint) {
   EXPECT_NE(verify.output.find("no solved motion"), std::string::npos) << verify.output;
 }
 
+/// Ipopt stopped by its iteration limit or by the wall-clock limit: the folder says the run
+/// failed, why, and holds no motion; the command exits 1.
+TEST(LeverCommand, AnIterationOrTimeLimitIsASealedFailure) {
+  const auto dir = freshDir("limits");
+  struct Case {
+    std::string from, to, status;
+  };
+  for (const Case& c : {Case{"max_iterations: 3000", "max_iterations: 3", "Maximum_Iterations"},
+                        Case{"max_iterations: 3000", "max_iterations: 3000\n  max_wall_s: 0.2",
+                             "Maximum_CpuTime_Exceeded"}}) {
+    const auto out = dir / ("out_" + c.status);
+    const CommandRun run =
+        dhsim::test::runDhsim("lever --quiet --intervals 6 --scenario " +
+                              scenarioWith(dir, c.from, c.to) + " --out " + out.string());
+    EXPECT_EQ(run.exit_code, 1) << c.to << run.output;
+    const nlohmann::json s = readJson(out / "summary.json");
+    EXPECT_EQ(s["status"], "failed") << c.to;
+    EXPECT_NE(s["message"].get<std::string>().find(c.status), std::string::npos) << s.dump(2);
+    EXPECT_NE(s["ipopt_status"].get<std::string>().find(c.status), std::string::npos);
+    for (const char* motion : {"solution.sto", "metabolic.sto", "motion.glb", "verification.json"})
+      EXPECT_FALSE(std::filesystem::exists(out / motion)) << motion;
+  }
+}
+
 TEST(LeverCommand, BadInputExitsTwoWithAMessageAndNoFiles) {
   const auto dir = freshDir("bad");
   struct Case {
@@ -274,7 +311,7 @@ TEST(LeverCommand, BadInputExitsTwoWithAMessageAndNoFiles) {
   const std::vector<Case> cases = {
       {"lever --percentile 40" + out, "--percentile 40: expected 5, 50 or 95"},
       {"lever", "--out"},
-      {"lever --intervals 0" + out, "--intervals 0"},
+      {"lever --intervals 0" + out, "--intervals: 0 is outside [1, 500]"},
       {"lever --scenario " + (dir / "missing.yaml").string() + out, "cannot open"},
       {"lever --scenario " + scenarioWith(dir, "  tolerance: 0\n", "  tolerance: -0.005\n") + out,
        "handle.tolerance"},

@@ -130,12 +130,14 @@ TEST(EnduranceCommand, BadInputExitsTwoWithAMessage) {
   const Case cases[] = {
       {"endurance --joint wrist --load 0.5", "wrist"},
       {"endurance --joint shoulder --load 0", "--load"},
-      {"endurance --joint shoulder --load 1.5", "(0, 1]"},
+      {"endurance --joint shoulder --load 1.5", "--load: 1.5 is outside [1e-06, 1]"},
       {"endurance --joint shoulder --load -0.2", "--load"},
       {"endurance --joint shoulder --load 0.5 --rest 10", "WORK_S,REST_S"},
       {"endurance --joint shoulder --load 0.5 --rest 10,x", "REST_S"},
-      {"endurance --joint shoulder --load 0.5 --rest 0,5", "WORK_S must be > 0"},
-      {"endurance --joint shoulder --load 0.5 --rest 10,-1", "REST_S must be >= 0"},
+      {"endurance --joint shoulder --load 0.5 --rest 0,5",
+       "WORK_S = 0: must lie in [0.1, 86400] s"},
+      {"endurance --joint shoulder --load 0.5 --rest 10,-1",
+       "REST_S = -1: must lie in [0, 86400] s"},
       {"endurance --load 0.5", "--joint"},
   };
   for (const Case& c : cases) {
@@ -248,16 +250,33 @@ TEST(PhysiologyCommand, MalformedScenarioExitsTwoNamingTheFieldAndWritesNothing)
     EXPECT_FALSE(std::filesystem::exists(out / "summary.json")) << c.yaml;
     EXPECT_FALSE(std::filesystem::exists(out / "physiology.sto")) << c.yaml;
   }
-  // A failure after physiology.sto is written (a folder stands where a plot goes) removes it.
+  // A results folder holding what dhsim did not write is refused before any work, untouched.
   const auto dir = freshDir("blocked");
   writeShortScenario(dir / "walk.yaml");
-  std::filesystem::create_directories(dir / "out" / "vo2.png" / "keep");
+  std::filesystem::create_directories(dir / "out");
+  std::ofstream(dir / "out" / "notes.txt") << "mine\n";
   const CommandRun blocked = dhsim("physiology --scenario " + (dir / "walk.yaml").string() +
                                    " --out " + (dir / "out").string());
-  EXPECT_EQ(blocked.exit_code, 1) << blocked.output;
-  EXPECT_NE(blocked.output.find("vo2.png"), std::string::npos) << blocked.output;
+  EXPECT_EQ(blocked.exit_code, 2) << blocked.output;
+  EXPECT_NE(blocked.output.find((dir / "out").string() + ": holds files but no summary.json"),
+            std::string::npos)
+      << blocked.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "notes.txt"));
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "physiology.sto"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+
+  // A rerun into an earlier result replaces it whole: nothing of the earlier run stays beside it.
+  std::filesystem::remove_all(dir / "out");
+  ASSERT_EQ(dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
+                  (dir / "out").string())
+                .exit_code,
+            0);
+  std::ofstream(dir / "out" / "stale.png") << "from an earlier version\n";
+  ASSERT_EQ(dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
+                  (dir / "out").string())
+                .exit_code,
+            0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "stale.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "summary.json"));
 
   const CommandRun missing = dhsim("physiology --scenario /nonexistent/x.yaml --out /tmp/x");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;

@@ -81,7 +81,7 @@ TEST(PostureCommand, BadInputExitsWithAClearMessage) {
     std::string args, message;
   };
   const Case cases[] = {
-      {"posture --target fingertip_r=0.4,nan,1.0", "must be finite"},
+      {"posture --target fingertip_r=0.4,nan,1.0", "coordinate = nan: must be a number"},
       {"posture --target fingertip_r=0.4,1.0", "fewer than three coordinates"},
       {"posture --target wingtip_r=0.4,0,1.0", "'wingtip_r'"},
       {"posture --target fingertip_r=0.4,0,1.0 --measure comfort", "--measure = 'comfort'"},
@@ -114,7 +114,8 @@ TEST(ReachCommand, ScenarioWithoutReachBoxOrWithAnInvertedOneIsRejected) {
   const CommandRun inverted =
       runDhsim("reach --scenario " + file.string() + " --out " + dir.string(), "2>&1");
   EXPECT_EQ(inverted.exit_code, 2) << inverted.output;
-  EXPECT_NE(inverted.output.find("inverted box along axis x"), std::string::npos) << inverted.output;
+  EXPECT_NE(inverted.output.find("inverted box along axis x"), std::string::npos)
+      << inverted.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "summary.json"));
 }
 
