@@ -616,6 +616,31 @@ class CollocationNlp : public NlpProblem {
 
   const std::string& freeDofName(int i) const { return p_.free_dofs[i]; }
 
+  std::string variableName(int i) const override {
+    if (free_time_ && i == numVariables() - 1) return "the duration T";
+    static const char* const kKinds[] = {"q/", "u/", "udot/", "tau/"};
+    const int point = i / (4 * nf_), kind = (i / nf_) % 4;
+    return kKinds[kind] + freeDofName(i % nf_) + " at collocation point " + std::to_string(point);
+  }
+
+  std::string constraintName(int j) const override {
+    auto at = [](const char* what, int index) { return what + std::to_string(index); };
+    if (j < first_defect_row_) {
+      return "the inverse-dynamics residual of " + freeDofName(j % nf_) + " at collocation point " +
+             std::to_string(j / nf_);
+    }
+    if (j < first_target_row_) {
+      const int per_interval = (first_target_row_ - first_defect_row_) / p_.intervals;
+      const int k = (j - first_defect_row_) / per_interval;
+      return "a defect of " + freeDofName((j - first_defect_row_) % nf_) + " in interval " +
+             std::to_string(k);
+    }
+    if (j < first_strength_row_) return at("point-target row ", j - first_target_row_);
+    if (j < first_bound_row_) return at("strength-limit row ", j - first_strength_row_);
+    if (j < first_speed_row_) return at("point-bound or periodicity row ", j - first_bound_row_);
+    return at("average-speed row ", j - first_speed_row_);
+  }
+
   /// Largest distance beyond tolerance of a point target, with the point's name and time.
   double maxTargetMiss(const Eigen::VectorXd& x, std::string& point, double& time) {
     double worst = 0.0;

@@ -1118,7 +1118,9 @@ PostureSolution PosturePredictor::solve(const PostureProblem& problem,
     return finish(s);
   }
   // The closest posture first (damped least squares, fast whether or not the targets can be
-  // touched); then the measure is minimized from it when it touches every target. Ipopt alone is
+  // touched); when it touches every target, Ipopt minimizes the measure from the start posture
+  // (the warm start or the neutral: closer to the measure's optimum than the closest posture,
+  // which serves as the answer if that solve fails). Ipopt alone is
   // slow to declare target constraints infeasible and slow on near-zero least-squares residuals.
   // Regularized first (it picks one of the equally close postures near the measure's neutral),
   // then pure least squares from there, which lands on the targets when they can be touched.

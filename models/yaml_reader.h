@@ -45,16 +45,10 @@ class YamlReader {
   /// else under `field`). Without ranges it must be finite unless `allow_infinite`.
   double number(const YAML::Node& node, const std::string& field, bool allow_infinite = false,
                 const std::string& range_field = "") const {
-    if (!node.IsScalar()) fail(field, "expected a number");
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field, "'" + node.as<std::string>() + "' is not a number");
-    }
+    const double value = unrangedNumber(node, field);
     if (ranges_) {
       checkRange(range_field.empty() ? field : range_field, field, value);
-    } else if (std::isnan(value) || (!allow_infinite && std::isinf(value))) {
+    } else if (!allow_infinite && std::isinf(value)) {
       fail(field, "= " + format(value) + ": must be finite");
     }
     return value;

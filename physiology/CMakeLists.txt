@@ -8,7 +8,10 @@ target_link_libraries(dhsim_cvode PRIVATE SUNDIALS::cvode_static)
 set_target_properties(dhsim_cvode PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
-target_link_options(dhsim_cvode PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+target_link_options(dhsim_cvode PRIVATE "LINKER:--exclude-libs,ALL")
+if(NOT DHSIM_SANITIZE)  # a sanitized shared library leaves the sanitizer runtime to the executable
+  target_link_options(dhsim_cvode PRIVATE "LINKER:--no-undefined")
+endif()
 dhsim_warnings(dhsim_cvode)
 
 # What moving costs: metabolic rate, VO2, heart rate, heat balance and hydration, and fatigue, as

@@ -285,8 +285,10 @@ IntegrationResult CvodeIntegrator::advanceTo(double t_s, double stop_s) {
     std::ostringstream cause;
     if (!impl.cvode_message_.empty()) cause << ": " << impl.cvode_message_;
     if (impl.non_finite_index_ >= 0) {
+      const std::string name = impl.system_.stateName(impl.non_finite_index_);
       cause << " (OdeSystem::derivatives returned a non-finite ydot[" << impl.non_finite_index_
-            << "] at t = " << impl.non_finite_t_s_ << " s)";
+            << "]" << (name.empty() ? "" : " (" + name + ")") << " at t = " << impl.non_finite_t_s_
+            << " s)";
     }
     throwError(method, "CVode failed with ", cvodeFlagName(flag), " (", flag,
                ") at t = ", t_reached_s, " s on the way to ", t_s, " s", cause.str());

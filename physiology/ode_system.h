@@ -8,6 +8,8 @@
 #define DHSIM_CVODE_API __attribute__((visibility("default")))
 #endif
 
+#include <string>
+
 namespace dhsim::physiology {
 
 class DHSIM_CVODE_API OdeSystem {
@@ -26,6 +28,9 @@ class DHSIM_CVODE_API OdeSystem {
   virtual int numEventFunctions() const { return 0; }
   /// Writes g (array of numEventFunctions()) at time t_s (s) and state y.
   virtual void eventFunctions(double /*t_s*/, const double* /*y*/, double* /*g*/) {}
+
+  /// What state i is, for messages ("core_temp_C"); empty: its index alone names it.
+  virtual std::string stateName(int /*i*/) const { return {}; }
 };
 
 }  // namespace dhsim::physiology

@@ -292,6 +292,20 @@ void PhysiologyModel::derivatives(double t_s, const double* y, double* ydot) {
   evaluate(t_s, y, ydot);
 }
 
+std::string PhysiologyModel::stateName(int i) const {
+  static const char* const kNames[kFatigueStart] = {
+      "vo2_L_min",   "vo2_slow_L_min",   "o2_deficit_L",     "heart_rate_bpm",
+      "core_temp_C", "skin_temp_C",      "sweat_L",          "respiratory_water_L",
+      "energy_kJ",   "demand_energy_kJ", "vo2max_overload_s"};
+  if (i >= 0 && i < kFatigueStart) return kNames[i];
+  if (i >= kFatigueStart && i < kNumStates) {
+    const int g = (i - kFatigueStart) / 2;
+    return std::string((i - kFatigueStart) % 2 == 0 ? "fatigue_active_" : "fatigue_fatigued_") +
+           toString(kAllJointGroups[g]);
+  }
+  return {};
+}
+
 void PhysiologyModel::eventFunctions(double t_s, const double* y, double* g) {
   g[kEventCoreTemp] = y[kCoreTemp_C] - options_.core_temp_limit_C;
   g[kEventMassLoss] = waterDeficit_L(y) / mass_kg_ * 100.0 - options_.mass_loss_limit_pct;

@@ -187,6 +187,8 @@ class PhysiologyModel : public OdeSystem {
   void derivatives(double t_s, const double* y, double* ydot) override;
   int numEventFunctions() const override { return kNumEvents; }
   void eventFunctions(double t_s, const double* y, double* g) override;
+  /// The StateIndex names ("core_temp_C"; "fatigue_active_knee", "fatigue_fatigued_knee").
+  std::string stateName(int i) const override;
 
   /// Algebraic quantities at time t_s and state y (and ydot if non-null).
   PhysiologyRates evaluate(double t_s, const double* y, double* ydot) const;

@@ -103,9 +103,16 @@ Scenario withMotionDemand(const Scenario& scenario, const std::vector<DemandSamp
       demand.push_back(resumed);
     }
   }
-  std::stable_sort(demand.begin(), demand.end(), [](const DemandSample& x, const DemandSample& y) {
-    return x.time_s < y.time_s;
-  });
+  // In time order, samples of one time kept in the order above (std::sort on (time, position):
+  // libstdc++ 12's std::stable_sort buffer trips AddressSanitizer's alloc-dealloc check under
+  // clang).
+  std::vector<std::pair<double, size_t>> order(demand.size());
+  for (size_t i = 0; i < demand.size(); ++i) order[i] = {demand[i].time_s, i};
+  std::sort(order.begin(), order.end());
+  std::vector<DemandSample> sorted;
+  sorted.reserve(demand.size());
+  for (const auto& entry : order) sorted.push_back(demand[entry.second]);
+  demand = std::move(sorted);
   // A scheduled sample at the end of a play and the resumed copy there: keep one.
   demand.erase(std::unique(demand.begin(), demand.end(),
                            [](const DemandSample& x, const DemandSample& y) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "physiology/cvode_integrator.h"
 #include "physiology/environment.h"
 #include "physiology/joint_group.h"
 #include "physiology/person.h"
@@ -109,6 +110,8 @@ struct Scenario {
   /// A motion to be resolved by the caller (see MotionReference); simulatePhysiology() refuses a
   /// scenario that still has one.
   std::optional<MotionReference> motion;
+  /// Integrator settings the scenario asks for (its `solver` section); none: the defaults.
+  std::optional<CvodeOptions> solver;
 };
 
 /// The built-in "hot-march" example of issue 5: the default Person walking 4 h at 1.34 m/s with

@@ -54,6 +54,11 @@ const models::FieldRanges& physiologyScenarioRanges() {
           {"motion.max_torque_Nm", "N m", 1e-3, 1e4, "strength of every DOF of the motion"},
           {"motion.dofs.*.maintenance_W_Nm", "W/(N m)", 0.0, 1e3, "h of one DOF"},
           {"motion.dofs.*.max_torque_Nm", "N m", 1e-3, 1e4, "strength of one DOF"},
+          {"solver.relative_tolerance", "1", 1e-12, 1e-2, "CVODE's relative error tolerance"},
+          {"solver.absolute_tolerance", "state units", 1e-14, 1e-2,
+           "CVODE's absolute error tolerance"},
+          {"solver.max_step_s", "s", 0.0, 86400.0, "CVODE's largest step (0: unlimited)"},
+          {"solver.max_steps", "1", 1, 100000000, "CVODE's steps between two outputs"},
       });
   return ranges;
 }

@@ -171,7 +171,7 @@ Scenario parseScenario(const YAML::Node& root, const std::string& source) {
   const Reader r(source, &physiologyScenarioRanges());
   r.checkKeys(root, "",
               {"person", "environment", "environment_changes", "demand", "drinks", "drink_every",
-               "ad_libitum", "duration_s", "motion"});
+               "ad_libitum", "duration_s", "motion", "solver"});
   Scenario s;
   if (YAML::Node p = r.child(root, "", "person", false)) s.person = readPerson(r, p, "person");
   if (YAML::Node e = r.child(root, "", "environment", false)) {
@@ -227,6 +227,17 @@ Scenario parseScenario(const YAML::Node& root, const std::string& source) {
     s.ad_libitum = a;
   }
   if (YAML::Node m = r.child(root, "", "motion", false)) s.motion = readMotion(r, m, "motion");
+  if (YAML::Node solver = r.child(root, "", "solver", false)) {
+    r.checkKeys(solver, "solver",
+                {"relative_tolerance", "absolute_tolerance", "max_step_s", "max_steps"});
+    CvodeOptions c;
+    optionalNumber(r, solver, "solver", "relative_tolerance", c.relative_tolerance);
+    optionalNumber(r, solver, "solver", "absolute_tolerance", c.absolute_tolerance);
+    optionalNumber(r, solver, "solver", "max_step_s", c.max_step_s);
+    if (YAML::Node n = r.child(solver, "solver", "max_steps", false))
+      c.max_steps = r.integer(n, "solver.max_steps");
+    s.solver = c;
+  }
   try {
     validateScenario(s);
   } catch (const std::invalid_argument& e) {

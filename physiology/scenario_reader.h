@@ -13,6 +13,7 @@
 //   drinks: [{time_s, volume_L}]   or   drink_every: {interval_s, volume_L}
 //   ad_libitum: {interval_s, tolerated_deficit_L, max_volume_L}
 //   duration_s
+//   solver: {relative_tolerance, absolute_tolerance, max_step_s, max_steps}   # CVODE's settings
 //   motion: {file, start_s, repeat, maintenance_W_Nm, max_torque_Nm,
 //            dofs: {<dof>: {group, maintenance_W_Nm, max_torque_Nm}}}
 //     A Trajectory .sto (q/<dof>, u/<dof>, tau/<dof> columns; a relative path is taken from the

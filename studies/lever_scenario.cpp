@@ -325,8 +325,17 @@ LeverSetup buildLever(const LeverScenario& sc, int percentile) {
     const int f = model->findFrame(dof);
     if (f < 0 || model->frames()[f].dof < 0)
       throw ScenarioError(field + "seat.posture." + dof + ": unknown DOF");
-    const bool revolute = model->frames()[f].type == models::JointType::Revolute;
-    q[model->frames()[f].dof] += revolute ? value * kDegToRad : value;
+    const models::DhFrame& frame = model->frames()[f];
+    const bool revolute = frame.type == models::JointType::Revolute;
+    double& q_dof = q[frame.dof];
+    q_dof += revolute ? value * kDegToRad : value;
+    if (q_dof < frame.lower || q_dof > frame.upper) {
+      const double scale = revolute ? 1.0 / kDegToRad : 1.0;
+      throw ScenarioError(field + "seat.posture." + dof + " = " + Reader::format(value) +
+                          ": outside the joint's limits [" + Reader::format(frame.lower * scale) +
+                          ", " + Reader::format(frame.upper * scale) + "]" +
+                          (revolute ? " deg" : " m"));
+    }
   }
   SimTK::State state = avatar.makeState();
   if (sc.feet_on_floor) {

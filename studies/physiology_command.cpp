@@ -385,6 +385,7 @@ int runPhysiologyCommand(const PhysiologyCommandOptions& o, std::ostream& out, s
     ResultFolder folder(o.out_dir);
     try {
       physiology::SimulationOptions options;
+      if (scenario.solver) options.cvode = *scenario.solver;
       options.output_interval_s = outputStep_s(scenario.duration_s);
       if (!o.quiet) {
         const std::string total = hours(scenario.duration_s);

@@ -46,6 +46,20 @@ engine::AvatarSystemOptions noGravity() {
   return o;
 }
 
+void expectEntriesMatch(const Eigen::MatrixXd& given, const Eigen::MatrixXd& numeric,
+                        double relative, double absolute, const std::string& label) {
+  ASSERT_EQ(given.rows(), numeric.rows()) << label;
+  ASSERT_EQ(given.cols(), numeric.cols()) << label;
+  const Eigen::ArrayXXd error =
+      (given - numeric).array().abs() / (absolute + relative * numeric.array().abs());
+  Eigen::Index r = 0, c = 0;
+  const double worst = error.size() > 0 ? error.maxCoeff(&r, &c) : 0.0;
+  EXPECT_LE(worst, 1.0) << label << ": entry (" << r << ", " << c << ") is " << given(r, c)
+                        << ", differences give " << numeric(r, c) << " (" << (error > 1.0).count()
+                        << " entries beyond " << relative << " relative + " << absolute
+                        << " absolute)";
+}
+
 void expectJacobianMatches(engine::NlpProblem& nlp, const std::string& label, Eigen::VectorXd x) {
   const int n = nlp.numVariables(), m = nlp.numConstraints();
   if (x.size() == 0) {
@@ -69,7 +83,7 @@ void expectJacobianMatches(engine::NlpProblem& nlp, const std::string& label, Ei
     nlp.constraints(xm.data(), gm.data());
     numeric.col(j) = (gp - gm) / 2e-6;
   }
-  EXPECT_LT((given - numeric).norm() / numeric.norm(), 1e-6) << label;
+  expectEntriesMatch(given, numeric, 1e-6, 1e-6, label);
   int outside = 0;
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < n; ++j) {

@@ -23,8 +23,14 @@ std::shared_ptr<const models::AvatarModel> unitMassSlider(const std::string& bra
 
 engine::AvatarSystemOptions noGravity();
 
-/// The NLP's sparse Jacobian at `x` against central differences of its constraints: values to
-/// 1e-6 relative, and every entry outside the pattern zero. An empty x: random in [-1, 1].
+/// Every entry of `given` within absolute + relative * |numeric| of `numeric`; the failure names
+/// the worst entry, so that a wrong small block cannot hide behind large entries.
+void expectEntriesMatch(const Eigen::MatrixXd& given, const Eigen::MatrixXd& numeric,
+                        double relative, double absolute, const std::string& label);
+
+/// The NLP's sparse Jacobian at `x` against central differences of its constraints, entry by
+/// entry (expectEntriesMatch, 1e-6 relative + 1e-6 absolute), and every entry outside the pattern
+/// zero. An empty x: random in [-1, 1].
 void expectJacobianMatches(engine::NlpProblem& nlp, const std::string& label,
                            Eigen::VectorXd x = {});
 

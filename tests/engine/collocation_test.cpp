@@ -85,6 +85,28 @@ TEST(Collocation, ExternalLoadsApplyAtEachPointsTimeAndControllersAreIgnored) {
   }
 }
 
+/// A model that turns to NaN (a load that breaks down after 0.55 s) fails the solve with a message
+/// that names where the first NaN came from: which residual, of which DOF, at which point.
+TEST(Collocation, ANanInTheDynamicsIsNamedAtItsSource) {
+  AvatarSystem slider(unitMassSlider(), Conversion::PerDof, noGravity());
+  slider.setExternalLoads(
+      {{"mass",
+        [](double t) { return Eigen::Vector3d(0, 0, t > 0.55 ? std::nan("") : 1.0); },
+        {}}});
+  OcpProblem p;
+  p.free_dofs = {"joint"};
+  p.intervals = 10;
+  p.transcription = "trapezoidal";
+  p.initial_q = {{"joint", 0.0}};
+  p.final_q = {{"joint", 1.0}};
+  const OcpSolution s = solveCollocation(slider, p);
+  EXPECT_FALSE(s.success);
+  EXPECT_NE(s.message.find("returned nan for"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("inverse-dynamics residual of joint at collocation point 6"),
+            std::string::npos)
+      << s.message;
+}
+
 /// Minimum-effort swing-up of a 1 kg, 1 m pendulum in 2 s (torque bound not reached).
 OcpSolution swingUp(const AvatarSystem& pendulum, const std::string& transcription, int intervals,
                     bool exact_hessian = false) {

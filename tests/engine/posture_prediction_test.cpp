@@ -357,10 +357,9 @@ TEST(PosturePrediction, HessianMatchesDifferencesOfGradientAndJacobian) {
     for (double sigma : {0.0, 1.0}) {
       const Eigen::MatrixXd given = hessianOf(*nlp, x, sigma, lambda);
       const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*nlp, x, sigma, lambda, 1e-5);
-      const double scale = std::max(1.0, numeric.cwiseAbs().maxCoeff());
-      EXPECT_LT((given - numeric).cwiseAbs().maxCoeff(), 1e-5 * scale)
-          << (closest ? "closest" : "measure") << ", sigma " << sigma << ": largest entry "
-          << scale;
+      test::expectEntriesMatch(
+          given, numeric, 1e-5, 1e-5,
+          std::string(closest ? "closest" : "measure") + ", sigma " + std::to_string(sigma));
     }
   }
   // Effort: differences of gravity torques inside, so to 1e-4 of the largest entry.
@@ -372,8 +371,7 @@ TEST(PosturePrediction, HessianMatchesDifferencesOfGradientAndJacobian) {
   for (int j = 0; j < lambda.size(); ++j) lambda[j] = normal(rng);
   const Eigen::MatrixXd given = hessianOf(*effort, x, 1.0, lambda);
   const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*effort, x, 1.0, lambda, 1e-5);
-  const double scale = std::max(1e-2, numeric.cwiseAbs().maxCoeff());
-  EXPECT_LT((given - numeric).cwiseAbs().maxCoeff(), 1e-4 * scale) << "effort";
+  test::expectEntriesMatch(given, numeric, 1e-4, 1e-4, "effort");
 }
 
 /// With the effort measure the solve converges to Ipopt's tolerance, and the posture beats the

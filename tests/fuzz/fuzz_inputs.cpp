@@ -32,50 +32,44 @@ std::string asFile(const uint8_t* data, size_t size, const char* name) {
   return file.string();
 }
 
+/// Loads the bytes as file `name` with `load`, which may refuse them only by throwing `Error`.
+template <class Error, class Load>
+void loadOrRefuse(const uint8_t* data, size_t size, const char* name, const Load& load) {
+  try {
+    load(asFile(data, size, name));
+  } catch (const Error&) {
+  }
+}
+
 }  // namespace
 
 void avatarFile(const uint8_t* data, size_t size) {
-  try {
-    models::loadAvatarDescription(asFile(data, size, "avatar.yaml"));
-  } catch (const models::AvatarFileError&) {
-  }
+  loadOrRefuse<models::AvatarFileError>(data, size, "avatar.yaml", models::loadAvatarDescription);
 }
 
 void simulationScenario(const uint8_t* data, size_t size) {
-  try {
-    studies::loadScenario(asFile(data, size, "simulate.yaml"));
-  } catch (const studies::ScenarioError&) {
-  }
+  loadOrRefuse<studies::ScenarioError>(data, size, "simulate.yaml", studies::loadScenario);
 }
 
 void leverScenario(const uint8_t* data, size_t size) {
-  try {
-    studies::loadLeverScenario(asFile(data, size, "lever.yaml"));
-  } catch (const studies::ScenarioError&) {
-  }
+  loadOrRefuse<studies::ScenarioError>(data, size, "lever.yaml", studies::loadLeverScenario);
 }
 
 void ergonomicsScenario(const uint8_t* data, size_t size) {
-  try {
-    studies::loadErgonomicsScenario(asFile(data, size, "ergonomics.yaml"));
-  } catch (const studies::ScenarioError&) {
-  }
+  loadOrRefuse<studies::ScenarioError>(data, size, "ergonomics.yaml",
+                                       studies::loadErgonomicsScenario);
 }
 
 void physiologyScenario(const uint8_t* data, size_t size) {
-  try {
-    physiology::loadScenario(asFile(data, size, "physiology.yaml"));
-  } catch (const std::invalid_argument&) {
-  }
+  loadOrRefuse<std::invalid_argument>(data, size, "physiology.yaml", physiology::loadScenario);
 }
 
 void stoFile(const uint8_t* data, size_t size) {
-  try {
-    engine::readSto(asFile(data, size, "motion.sto"), [](const std::string& column) {
+  loadOrRefuse<engine::TrajectoryFileError>(data, size, "motion.sto", [](const std::string& f) {
+    engine::readSto(f, [](const std::string& column) {
       return column.rfind("q/", 0) == 0 || column.rfind("u/", 0) == 0;
     });
-  } catch (const engine::TrajectoryFileError&) {
-  }
+  });
 }
 
 void commandLine(const uint8_t* data, size_t size) {

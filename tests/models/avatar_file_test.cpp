@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -157,6 +158,44 @@ TEST(AvatarFile, NotYamlOrMissing) {
   std::ofstream(path) << "branches: [ {name: x\n";
   expectMentions(errorOf(path), {path, "not valid YAML"});
   expectMentions(errorOf(tempPath("does_not_exist.yaml")), {"does_not_exist.yaml", "cannot open"});
+}
+
+/// Includes resolve beside the including file; a cycle and a chain deeper than 8 are refused with
+/// the files named.
+TEST(AvatarFile, IncludesResolveRelativelyAndCyclesAndDepthAreRefused) {
+  const std::filesystem::path dir = std::filesystem::path(tempPath("includes"));
+  std::filesystem::create_directories(dir / "sub");
+  std::filesystem::copy_file(builtinAvatarPath(false), dir / "sub" / "base.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string units = "units: {length: stature, mass: body_mass, angle: deg}\n";
+  const std::string branch =
+      "branches:\n  - {name: extra, parent: ground, rows: [{name: extra_%s, type: fixed, theta: 0, "
+      "d: 0, a: 0, alpha: 0}]}\n";
+  auto write = [&](const std::filesystem::path& file, const std::string& include,
+                   const std::string& tag) {
+    char rows[512];
+    std::snprintf(rows, sizeof rows, branch.c_str(), tag.c_str());
+    std::ofstream(file) << units << "include: " << include << "\n" << rows;
+  };
+  // Relative to the including file, wherever the process runs.
+  write(dir / "top.yaml", "sub/base.yaml", "top");
+  EXPECT_EQ(loadAvatarDescription((dir / "top.yaml").string()).branches.size(),
+            loadAvatarDescription(builtinAvatarPath(false)).branches.size() + 1);
+  // a -> b -> a
+  write(dir / "a.yaml", "b.yaml", "a");
+  write(dir / "b.yaml", "a.yaml", "b");
+  expectMentions(errorOf((dir / "a.yaml").string()), {"include: a cycle", "a.yaml", "b.yaml"});
+  // A file including itself.
+  write(dir / "self.yaml", "self.yaml", "self");
+  expectMentions(errorOf((dir / "self.yaml").string()), {"self.yaml: include: a cycle"});
+  // A chain of 10 distinct files.
+  for (int k = 0; k < 10; ++k) {
+    write(dir / ("chain" + std::to_string(k) + ".yaml"),
+          k < 9 ? "chain" + std::to_string(k + 1) + ".yaml" : "sub/base.yaml",
+          "chain" + std::to_string(k));
+  }
+  expectMentions(errorOf((dir / "chain0.yaml").string()),
+                 {"include: more than 8 files nested in one another"});
 }
 
 TEST(AvatarFile, JointThatMovesNoMassIsRejected) {

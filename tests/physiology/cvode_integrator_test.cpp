@@ -131,6 +131,7 @@ class NanAfter : public OdeSystem {
   void derivatives(double t_s, const double*, double* ydot) override {
     ydot[0] = t_s > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 1.0;
   }
+  std::string stateName(int i) const override { return i == 0 ? "tank_level_m" : ""; }
 };
 
 class Throwing : public OdeSystem {
@@ -418,7 +419,8 @@ TEST(CvodeIntegratorTest, NonFiniteDerivativeIsReported) {
   const std::string message = messageOf([&] { integrator.advanceTo(1.0); });
   EXPECT_NE(message.find("CvodeIntegrator::advanceTo"), std::string::npos) << message;
   EXPECT_NE(message.find("CV_"), std::string::npos) << message;
-  EXPECT_NE(message.find("non-finite ydot[0]"), std::string::npos) << message;
+  EXPECT_NE(message.find("non-finite ydot[0] (tank_level_m) at t = "), std::string::npos)
+      << message;
   EXPECT_NEAR(integrator.time(), 0.5, 0.01);
 }
 

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include <cmath>
 
 #include "physiology/physiology_model.h"
@@ -41,6 +44,22 @@ std::array<double, kNumStates> workingState(const PhysiologyModel& model) {
   y[kCoreTemp_C] = 37.8;
   y[kSkinTemp_C] = 35.0;
   return y;
+}
+
+/// Every state has a name for messages (a NaN in the right-hand side is reported by it), each
+/// name once.
+TEST(PhysiologyModel, EveryStateIsNamedOnce) {
+  const PhysiologyModel model(person(false), PhysiologyOptions{});
+  std::set<std::string> names;
+  for (int i = 0; i < model.size(); ++i) {
+    EXPECT_FALSE(model.stateName(i).empty()) << i;
+    names.insert(model.stateName(i));
+  }
+  EXPECT_EQ(names.size(), static_cast<size_t>(model.size()));
+  EXPECT_EQ(model.stateName(kCoreTemp_C), "core_temp_C");
+  EXPECT_EQ(model.stateName(kFatigueStart + 2 * static_cast<int>(JointGroup::Knee) + 1),
+            "fatigue_fatigued_knee");
+  EXPECT_EQ(model.stateName(model.size()), "");
 }
 
 TEST(HeatAcclimatization, LowersTheSetPointAndTheStartingCoreTemperature) {

@@ -210,6 +210,49 @@ TEST(PhysiologyCommand, WritesTimelinePlotsAndSummary) {
   EXPECT_TRUE(shoulder_failed) << s["events"].dump();
 }
 
+/// The integrator stopped by its step limit: the folder says the run failed and why, and holds no
+/// timeline; an earlier result there is replaced by that statement, not mixed with it.
+TEST(PhysiologyCommand, AnIntegratorFailureIsASealedFailure) {
+  const auto dir = freshDir("cvode_failure");
+  writeShortScenario(dir / "walk.yaml");
+  ASSERT_EQ(dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
+                  (dir / "out").string())
+                .exit_code,
+            0);
+  std::ofstream(dir / "walk.yaml", std::ios::app) << "solver: {max_steps: 2}\n";
+  const CommandRun run = dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() +
+                               " --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir / "out" / "summary.json"));
+  EXPECT_EQ(s["status"], "failed");
+  EXPECT_NE(s["message"].get<std::string>().find("CV_TOO_MUCH_WORK"), std::string::npos)
+      << s.dump(2);
+  for (const char* file : {"physiology.sto", "vo2.png", "timing.json"})
+    EXPECT_FALSE(std::filesystem::exists(dir / "out" / file)) << file;
+}
+
+/// The same scenario twice gives byte-identical summary.json and physiology.sto.
+TEST(PhysiologyCommand, TheSameInputGivesByteIdenticalResults) {
+  const auto dir = freshDir("same");
+  writeShortScenario(dir / "walk.yaml");
+  auto bytes = [](const std::filesystem::path& file) {
+    std::ifstream is(file, std::ios::binary);
+    std::ostringstream os;
+    os << is.rdbuf();
+    return os.str();
+  };
+  for (const char* out : {"a", "b"}) {
+    ASSERT_EQ(dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
+                    (dir / out).string())
+                  .exit_code,
+              0);
+  }
+  for (const char* file : {"summary.json", "physiology.sto"}) {
+    EXPECT_FALSE(bytes(dir / "a" / file).empty()) << file;
+    EXPECT_TRUE(bytes(dir / "a" / file) == bytes(dir / "b" / file)) << file << " differs";
+  }
+}
+
 TEST(PhysiologyCommand, BuiltInHotMarch) {
   const auto out = freshDir("hot-march");
   const CommandRun run =
@@ -220,7 +263,18 @@ TEST(PhysiologyCommand, BuiltInHotMarch) {
   EXPECT_NEAR(s["duration_s"].get<double>(), 4 * 3600.0, 1e-6);
   EXPECT_GT(s["water_loss_L"].get<double>(), 1.0);
   EXPECT_EQ(s["drinks"].size(), 7u);
-  EXPECT_TRUE(s["events"].is_array());
+  // Compensable heat with drinking: no limit is reached (core 39.5 C, 2 % body mass, maximal heart
+  // rate, VO2max), and the summary's peaks say why.
+  EXPECT_EQ(s["events"], nlohmann::json::array()) << s["events"].dump();
+  EXPECT_LT(s["peak_core_temp_C"].get<double>(), 39.5);
+  EXPECT_LT(s["body_mass_loss_pct"].get<double>(), 2.0);
+  EXPECT_LT(s["peak_hr_bpm"].get<double>(), 220.0 - 25.0);
+  // Four hours of Pandolf's 411.1 W (70 kg, 30 kg load, 1.34 m/s, level, paved): the demanded
+  // energy exactly, the aerobic energy less the oxygen deficit of the first minutes.
+  const double pandolf_kcal = 411.1 * 4 * 3600 / 4184.0;
+  EXPECT_NEAR(s["demand_energy_kcal"].get<double>(), pandolf_kcal, 0.5);
+  EXPECT_LT(s["energy_kcal"].get<double>(), s["demand_energy_kcal"].get<double>());
+  EXPECT_GT(s["energy_kcal"].get<double>(), 0.995 * pandolf_kcal);
   for (const char* plot : kPlots) EXPECT_TRUE(startsWithPngSignature(out / plot)) << plot;
 }
 
@@ -432,8 +486,8 @@ TEST(PhysiologyCommand, HotMarchReportsProgressOnStderrOnly) {
   double duration_h = 0.0, kcal = 0.0;
   ASSERT_EQ(std::sscanf(text.c_str(), "hot-march: %lf h, %lf kcal", &duration_h, &kcal), 2) << text;
   EXPECT_DOUBLE_EQ(duration_h, 4.0);
-  const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
-  EXPECT_NEAR(kcal, s["energy_kcal"].get<double>(), 0.5);
+  // The printed aerobic energy: four hours of Pandolf's 411.1 W less the start's oxygen deficit.
+  EXPECT_NEAR(kcal, 411.1 * 4 * 3600 / 4184.0, 0.005 * 1415.0);
   EXPECT_NE(text.find("wrote " + out.string()), std::string::npos) << text;
 }
 
