@@ -82,8 +82,8 @@ DhRowDescription readRow(const Reader& reader, const YAML::Node& node, const std
   auto key = [&](const char* k) { return Reader::join(here, k); };
   row.theta =
       readAngle(reader, child("theta"), key("theta"), "branches[].rows[].theta", angle_scale);
-  row.d = reader.number(child("d"), key("d"));
-  row.a = reader.number(child("a"), key("a"));
+  row.d = reader.number(child("d"), key("d"), false, "branches[].rows[].d");
+  row.a = reader.number(child("a"), key("a"), false, "branches[].rows[].a");
   row.alpha =
       readAngle(reader, child("alpha"), key("alpha"), "branches[].rows[].alpha", angle_scale);
   if (row.type == JointType::Fixed) return row;
@@ -98,7 +98,8 @@ DhRowDescription readRow(const Reader& reader, const YAML::Node& node, const std
   row.lower = limit("lower");
   row.upper = limit("upper");
   row.neutral = limit("neutral");
-  row.stiffness = reader.number(child("stiffness"), key("stiffness"));
+  row.stiffness =
+      reader.number(child("stiffness"), key("stiffness"), false, "branches[].rows[].stiffness");
   std::ostringstream os;
   if (row.lower > row.upper) {
     os << "lower limit " << row.lower / limit_scale << " is above upper limit "
@@ -123,12 +124,12 @@ SegmentDescription readSegment(const Reader& reader, const YAML::Node& node,
                     "inertia", "mass", "com", "radius"});
   auto key = [&](const char* k) { return Reader::join(here, k); };
   seg.frame = reader.text(reader.child(node, here, "frame", true), key("frame"));
-  seg.proximal = reader.vector3(reader.child(node, here, "proximal", true), key("proximal"));
-  seg.distal = reader.vector3(reader.child(node, here, "distal", true), key("distal"));
+  seg.proximal = reader.vector3(reader.child(node, here, "proximal", true), key("proximal"), "segments[].proximal");
+  seg.distal = reader.vector3(reader.child(node, here, "distal", true), key("distal"), "segments[].distal");
   if (YAML::Node deleva = reader.child(node, here, "deleva", false)) {
     seg.deleva = reader.text(deleva, key("deleva"));
     if (YAML::Node share = reader.child(node, here, "share", false)) {
-      seg.share = reader.number(share, key("share"));
+      seg.share = reader.number(share, key("share"), false, "segments[].share");
       if (seg.share <= 0.0 || seg.share > 1.0) {
         std::ostringstream os;
         os << "= " << seg.share << ": must lie in (0, 1]";
@@ -142,25 +143,26 @@ SegmentDescription readSegment(const Reader& reader, const YAML::Node& node,
       seg.cylinder = true;
     } else {
       seg.mediolateral =
-          reader.vector3(reader.child(node, here, "mediolateral", true), key("mediolateral"));
+          reader.vector3(reader.child(node, here, "mediolateral", true), key("mediolateral"), "segments[].mediolateral");
     }
     if ((seg.distal - seg.proximal).norm() <= 0.0) reader.fail(key("distal"), "equals proximal");
     return seg;
   }
-  seg.mass = reader.number(reader.child(node, here, "mass", true), key("mass"));
+  seg.mass =
+      reader.number(reader.child(node, here, "mass", true), key("mass"), false, "segments[].mass");
   if (seg.mass <= 0.0) {
     std::ostringstream os;
     os << "= " << seg.mass << ": must be positive";
     reader.fail(key("mass"), os.str());
   }
-  seg.com = reader.vector3(reader.child(node, here, "com", true), key("com"));
+  seg.com = reader.vector3(reader.child(node, here, "com", true), key("com"), "segments[].com");
   YAML::Node inertia = reader.child(node, here, "inertia", true);
   if (!inertia.IsSequence() || inertia.size() != 6) {
     reader.fail(key("inertia"), "expected [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]");
   }
   double v[6];
   for (size_t i = 0; i < 6; ++i)
-    v[i] = reader.number(inertia[i], Reader::index(key("inertia"), i), false, key("inertia"));
+    v[i] = reader.number(inertia[i], Reader::index(key("inertia"), i), false, "segments[].inertia");
   seg.inertia << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(seg.inertia);
   const Eigen::Vector3d p = eig.eigenvalues();
@@ -170,7 +172,8 @@ SegmentDescription readSegment(const Reader& reader, const YAML::Node& node,
                 "is not a physical inertia (principal moments must be >= 0 and "
                 "satisfy the triangle inequality)");
   }
-  seg.radius = reader.number(reader.child(node, here, "radius", true), key("radius"));
+  seg.radius = reader.number(reader.child(node, here, "radius", true), key("radius"), false,
+                             "segments[].radius");
   if (seg.radius <= 0.0) reader.fail(key("radius"), "must be positive");
   return seg;
 }
@@ -291,7 +294,8 @@ void readFile(const std::string& path, AvatarDescription& out, std::vector<std::
       const std::string here = field + " (" + point.name + ")";
       point.frame = reader.text(reader.child(points[p], here, "frame", true), here + ".frame");
       point.position =
-          reader.vector3(reader.child(points[p], here, "position", true), here + ".position");
+          reader.vector3(reader.child(points[p], here, "position", true), here + ".position",
+                         "points[].position");
       if (!here_names.insert(point.name).second) {
         reader.fail(field + ".name", "duplicate name '" + point.name + "'");
       }

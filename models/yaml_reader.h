@@ -115,11 +115,21 @@ class YamlReader {
     return value;
   }
 
-  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& field) const {
+  /// [x, y, z]; each within the range of `range_field` (default: the field's).
+  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& field,
+                          const std::string& range_field = "") const {
     if (!node.IsSequence() || node.size() != 3) fail(field, "expected [x, y, z]");
-    return {number(node[0], field + "[0]", false, field),
-            number(node[1], field + "[1]", false, field),
-            number(node[2], field + "[2]", false, field)};
+    const std::string& range = range_field.empty() ? field : range_field;
+    return {number(node[0], field + "[0]", false, range),
+            number(node[1], field + "[1]", false, range),
+            number(node[2], field + "[2]", false, range)};
+  }
+
+  /// A mapping key of `field`: a plain name (a list or mapping used as a key is refused).
+  std::string key(const YAML::Node& key_node, const std::string& field) const {
+    if (!key_node.IsScalar())
+      fail(field.empty() ? "(top level)" : field, "expected plain names as keys");
+    return key_node.Scalar();
   }
 
   /// Rejects keys outside `allowed`, so that a misspelt optional field is not silently ignored.
@@ -127,7 +137,7 @@ class YamlReader {
                  std::initializer_list<const char*> allowed) const {
     if (!node.IsMap()) fail(field.empty() ? "(top level)" : field, "expected a mapping");
     for (const auto& item : node) {
-      const std::string key = item.first.as<std::string>();
+      const std::string key = this->key(item.first, field);
       bool known = false;
       for (const char* a : allowed) known = known || key == a;
       if (!known) fail(join(field, key), "unknown field");

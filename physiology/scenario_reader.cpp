@@ -145,7 +145,7 @@ MotionReference readMotion(const Reader& r, const YAML::Node& node, const std::s
     if (!dofs.IsMap()) r.fail(f, "expected a map of DOF name to settings");
     for (const auto& entry : dofs) {
       MotionDofSettings d;
-      d.name = entry.first.as<std::string>();
+      d.name = r.key(entry.first, f);
       const std::string df = Reader::join(f, d.name);
       r.checkKeys(entry.second, df, {"group", "maintenance_W_Nm", "max_torque_Nm"});
       if (YAML::Node g = r.child(entry.second, df, "group", false)) {
@@ -157,8 +157,10 @@ MotionReference readMotion(const Reader& r, const YAML::Node& node, const std::s
           r.fail(gf, "'" + text + "': expected ankle, knee, hip, trunk, shoulder, elbow or hand");
         }
       }
-      optionalNumber(r, entry.second, df, "maintenance_W_Nm", d.maintenance_W_Nm);
-      optionalNumber(r, entry.second, df, "max_torque_Nm", d.max_torque_Nm);
+      optionalNumber(r, entry.second, df, "maintenance_W_Nm", d.maintenance_W_Nm,
+                     "motion.dofs.*.maintenance_W_Nm");
+      optionalNumber(r, entry.second, df, "max_torque_Nm", d.max_torque_Nm,
+                     "motion.dofs.*.max_torque_Nm");
       m.dofs.push_back(d);
     }
   }

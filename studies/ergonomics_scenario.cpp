@@ -62,8 +62,8 @@ ErgonomicsScenario loadErgonomicsScenario(const std::string& path_or_name) {
   if (YAML::Node locked = root["locked"]) {
     if (!locked.IsMap()) r.fail("locked", "expected a mapping DOF: value");
     for (const auto& item : locked) {
-      const std::string dof = item.first.as<std::string>();
-      sc.locked[dof] = r.number(item.second, "locked." + dof);
+      const std::string dof = r.key(item.first, "locked");
+      sc.locked[dof] = r.number(item.second, "locked." + dof, false, "locked.*");
     }
   }
   if (YAML::Node targets = root["targets"]) {

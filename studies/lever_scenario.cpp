@@ -186,8 +186,8 @@ LeverScenario loadLeverScenario(const std::string& path_or_name) {
   if (YAML::Node posture = seat.get("posture")) {
     if (!posture.IsMap()) r.fail("seat.posture", "expected a mapping DOF: value");
     for (const auto& item : posture) {
-      const std::string dof = item.first.as<std::string>();
-      sc.seat_posture[dof] = r.number(item.second, "seat.posture." + dof);
+      const std::string dof = r.key(item.first, "seat.posture");
+      sc.seat_posture[dof] = r.number(item.second, "seat.posture." + dof, false, "seat.posture.*");
     }
   }
   seat.flag("feet_on_floor", sc.feet_on_floor);
@@ -273,10 +273,10 @@ LeverScenario loadLeverScenario(const std::string& path_or_name) {
   if (YAML::Node ipopt = solver.get("ipopt")) {
     if (!ipopt.IsMap()) r.fail("solver.ipopt", "expected a mapping option: value");
     for (const auto& item : ipopt) {
-      const std::string key = item.first.as<std::string>();
+      const std::string key = r.key(item.first, "solver.ipopt");
       double number = 0.0;
       if (YAML::convert<double>::decode(item.second, number))
-        r.number(item.second, "solver.ipopt." + key);
+        r.number(item.second, "solver.ipopt." + key, false, "solver.ipopt.*");
       sc.ipopt_options[key] = r.text(item.second, "solver.ipopt." + key);
     }
   }

@@ -83,8 +83,8 @@ std::map<std::string, double> readValues(const Reader& r, const YAML::Node& node
   if (!node.IsMap()) r.fail(field, "expected a mapping DOF: value");
   std::map<std::string, double> out;
   for (const auto& item : node) {
-    const std::string dof = item.first.as<std::string>();
-    out[dof] = r.number(item.second, field + "." + dof);
+    const std::string dof = r.key(item.first, field);
+    out[dof] = r.number(item.second, field + "." + dof, false, field + ".*");
   }
   return out;
 }

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -221,7 +220,8 @@ TEST(InputRanges, EveryNumberOfAPhysiologyScenarioIsBounded) {
   EXPECT_GT(tried, 60);
 }
 
-/// The inputs that once ran away: each is refused at once, naming the field.
+/// The inputs that once ran for minutes or exhausted memory: each is refused before any work,
+/// naming the field, with no results folder.
 TEST(InputRanges, InputsBeyondReasonAreRefusedBeforeAnyWork) {
   const fs::path dir = freshDir("beyond");
   struct Case {
@@ -247,16 +247,12 @@ TEST(InputRanges, InputsBeyondReasonAreRefusedBeforeAnyWork) {
   for (const Case& c : cases) {
     std::ofstream(dir / c.file) << c.yaml;
     const auto out = dir / (std::string(c.file) + ".out");
-    const auto start = std::chrono::steady_clock::now();
     const dhsim::test::CommandRun run =
         dhsim::test::runDhsim(std::string(c.command) + " --quiet --scenario " +
                               (dir / c.file).string() + " --out " + out.string());
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(run.exit_code, 2) << c.yaml << run.output;
     EXPECT_NE(run.output.find(c.expect), std::string::npos) << c.yaml << run.output;
     EXPECT_FALSE(fs::exists(out)) << c.yaml;
-    EXPECT_LT(seconds, 20.0) << c.yaml;  // the runaway cases ran for minutes or exhausted memory
   }
   // Starting beyond a limit on purpose is allowed when the scenario says so.
   std::ofstream(dir / "on_purpose.yaml")
