@@ -128,6 +128,10 @@ void ResultFolder::commit() {
   if (committed_) return;
   std::error_code ec;
   const bool exists = fs::exists(dir_, ec);
+  if (exists && mode_ == Mode::Replace && !isResultFolder(dir_)) {
+    throw std::runtime_error("cannot move the results into '" + dir_ +
+                             "': it now holds files that are not a dhsim result");
+  }
   if (!exists) {
     if (std::rename(partial_.c_str(), dir_.c_str()) != 0) {
       throw std::runtime_error("cannot move the results into '" + dir_ +
