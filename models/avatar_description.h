@@ -22,6 +22,7 @@
 //   points:
 //     - {name, frame, position: [x,y,z]}                    # in the frame
 // Vectors are in the frame's own coordinates. Stiffness is N m/rad (revolute) or N/m (prismatic).
+// Every number has a documented range (avatarFileRanges(), listed in studies/input_ranges.md).
 
 #include <Eigen/Core>
 #include <optional>

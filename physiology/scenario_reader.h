@@ -26,7 +26,8 @@
 //     joint group of a DOF whose name does not say it (ankle, knee, hip, spine/lumbar/neck ->
 //     trunk, shoulder/clavicle, elbow, wrist/hand).
 //     See MotionReference; `dhsim physiology` reads the file.
-// Field names carry their units; see the Person, Environment and DemandSample structs.
+// Field names carry their units; see the Person, Environment and DemandSample structs. Every number
+// has a documented range (physiologyScenarioRanges(), listed in studies/input_ranges.md).
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,6 +1,7 @@
 #pragma once
 // An ergonomics scenario file (YAML) for `dhsim posture` and `dhsim reach`: an operator, seated or
 // standing, and what the hands must touch. Ground: x forward, y left, z up, m; angles in deg.
+// Every number has a documented range (ergonomicsScenarioRanges(), studies/input_ranges.md).
 //   name: cab
 //   avatar: {sex: male, percentile: 95, hands: true}   # as in simulation scenarios
 //   seated: true                     # global DOFs and legs held at the seat pose (else standing:

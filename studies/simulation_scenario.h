@@ -21,6 +21,8 @@
 //   simulation: {duration: 5, integrator: rkm | cpodes | semi-explicit-euler, accuracy: 1e-3,
 //                fixed_step: 1e-3, max_step: 0, report_interval: 0.01, fall_height: 0.5,
 //                saturation_limit: 1.0}
+// Every number has a documented range (simulationScenarioRanges(), studies/input_ranges.md), and
+// duration / report_interval (and / fixed_step) is bounded before the run.
 
 #include <Eigen/Core>
 #include <map>
