@@ -2,7 +2,8 @@
 // The lever-pull study (the published vehicle-cab example): a seated person, pelvis fixed to the
 // seat, holds the steering wheel with the left hand while the right hand pulls a transmission lever
 // whose handle moves on a straight line against a constant resistance. Every number of the file
-// has a documented range (leverScenarioRanges(), studies/input_ranges.md). The scenario file (YAML):
+// has a documented range (leverScenarioRanges(), studies/input_ranges.md). The scenario file
+// (YAML):
 //
 //   name: lever
 //   avatar: {sex: male, percentile: 50}        # --percentile overrides; 5, 50 or 95
