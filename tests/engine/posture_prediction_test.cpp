@@ -85,6 +85,33 @@ TEST(PosturePrediction, TwoLinkArmEqualsTheAnalyticInverseKinematics) {
   }
 }
 
+TEST(PosturePrediction, IpoptStartsAtTheStartPostureClampedToTheJointLimits) {
+  // The measure's NLP starts where the solve starts (the warm start, or the neutral posture),
+  // not at the closest posture: its first constraint values are the tip at that posture, with
+  // the elbow moved inside its limits.
+  const AvatarSystem limited(test::planarArm(0.5, 0.5, -1.0, 1.0));
+  PostureProblem p;
+  p.targets = {{"tip", Eigen::Vector3d(0.6, 0.3, 0.0)}};
+  p.weights = {1, 0, 0, 0};
+  const Eigen::Vector2d start(0.7, 2.0);  // rad; the elbow's upper limit is 1 rad
+  auto nlp = makePostureNlp(limited, nullptr, p, start, false);
+  ASSERT_EQ(nlp->numConstraints(), 2);  // x and y; the planar arm's tip cannot move in z
+  Eigen::VectorXd x(nlp->numVariables());
+  nlp->initialGuess(x);
+  Eigen::Vector2d g;
+  nlp->constraints(x.data(), g.data());
+  const double q1 = 0.7, q2 = 1.0;
+  EXPECT_NEAR(g[0], 0.5 * std::cos(q1) + 0.5 * std::cos(q1 + q2), 1e-12);
+  EXPECT_NEAR(g[1], 0.5 * std::sin(q1) + 0.5 * std::sin(q1 + q2), 1e-12);
+
+  // Without a warm start the neutral posture (straight arm along x) is the start.
+  auto from_neutral = makePostureNlp(limited, nullptr, p, Eigen::VectorXd(), false);
+  from_neutral->initialGuess(x);
+  from_neutral->constraints(x.data(), g.data());
+  EXPECT_NEAR(g[0], 1.0, 1e-12);
+  EXPECT_NEAR(g[1], 0.0, 1e-12);
+}
+
 TEST(PosturePrediction, TwoLinkArmOutOfReachGivesTheRemainingDistance) {
   PostureProblem p;
   p.targets = {{"tip", Eigen::Vector3d(0.0, 3.0, 0.0)}};  // 3 m away, the arm is 1 m long
