@@ -16,6 +16,7 @@ add_library(dhsim_studies
   zone_writers.cpp
   physiology_command.cpp
   result_folder.cpp
+  scenario_posture.cpp
   simulation_scenario.cpp
   simulate_command.cpp
   solution_verification.cpp

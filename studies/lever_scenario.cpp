@@ -15,6 +15,7 @@
 #include "physiology/motion_demand.h"
 #include "physiology/person.h"
 #include "studies/input_ranges.h"
+#include "studies/scenario_posture.h"
 
 namespace dhsim::studies {
 namespace {
@@ -320,23 +321,8 @@ LeverSetup buildLever(const LeverScenario& sc, int percentile) {
   const engine::AvatarSystem& avatar = *setup.avatar;
 
   // Seat posture, held DOFs.
-  Eigen::VectorXd q = model->neutralPosture();
-  for (const auto& [dof, value] : sc.seat_posture) {
-    const int f = model->findFrame(dof);
-    if (f < 0 || model->frames()[f].dof < 0)
-      throw ScenarioError(field + "seat.posture." + dof + ": unknown DOF");
-    const models::DhFrame& frame = model->frames()[f];
-    const bool revolute = frame.type == models::JointType::Revolute;
-    double& q_dof = q[frame.dof];
-    q_dof += revolute ? value * kDegToRad : value;
-    if (q_dof < frame.lower || q_dof > frame.upper) {
-      const double scale = revolute ? 1.0 / kDegToRad : 1.0;
-      throw ScenarioError(field + "seat.posture." + dof + " = " + Reader::format(value) +
-                          ": outside the joint's limits [" + Reader::format(frame.lower * scale) +
-                          ", " + Reader::format(frame.upper * scale) + "]" +
-                          (revolute ? " deg" : " m"));
-    }
-  }
+  Eigen::VectorXd q = scenarioPosture(*model, sc.seat_posture, sc.source, "seat.posture",
+                                      model->neutralPosture(), JointLimitCheck{true, ""});
   SimTK::State state = avatar.makeState();
   if (sc.feet_on_floor) {
     avatar.setQ(state, q);

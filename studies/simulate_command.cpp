@@ -13,12 +13,11 @@
 #include "engine/trajectory_io.h"
 #include "models/avatar_scaling.h"
 #include "studies/result_folder.h"
+#include "studies/scenario_posture.h"
 #include "studies/simulation_scenario.h"
 
 namespace dhsim::studies {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 /// Equipment placed in the standing neutral posture, expressed in its segment's frame.
 engine::EquipmentItem placeEquipment(const models::AvatarModel& model, const EquipmentSpec& spec,
@@ -51,19 +50,6 @@ engine::EquipmentItem placeEquipment(const models::AvatarModel& model, const Equ
   return item;
 }
 
-Eigen::VectorXd valuesFor(const models::AvatarModel& model,
-                          const std::map<std::string, double>& values, const std::string& field,
-                          const std::string& source, Eigen::VectorXd base) {
-  for (const auto& [dof, value] : values) {
-    const int f = model.findFrame(dof);
-    if (f < 0 || model.frames()[f].dof < 0)
-      throw ScenarioError(source + ": " + field + "." + dof + ": unknown DOF");
-    const bool revolute = model.frames()[f].type == models::JointType::Revolute;
-    base[model.frames()[f].dof] += revolute ? value * kDegToRad : value;
-  }
-  return base;
-}
-
 std::shared_ptr<const engine::Controller> makeController(const engine::AvatarSystem& avatar,
                                                          const SimulationScenario& sc,
                                                          const Eigen::VectorXd& posture) {
@@ -83,25 +69,6 @@ std::shared_ptr<const engine::Controller> makeController(const engine::AvatarSys
   return nullptr;
 }
 
-/// Refuses an initial posture outside the joint limits unless the scenario allows it.
-void checkInitialPosture(const models::AvatarModel& model, const SimulationScenario& sc,
-                         const Eigen::VectorXd& q0) {
-  if (sc.beyond_limits) return;
-  for (const auto& [dof, value] : sc.posture) {
-    const models::DhFrame& f = model.frames()[model.findFrame(dof)];
-    const double q = q0[f.dof];
-    if (q >= f.lower && q <= f.upper) continue;
-    const double scale = f.type == models::JointType::Revolute ? 1.0 / kDegToRad : 1.0;
-    char text[256];
-    std::snprintf(text, sizeof text,
-                  ": initial.posture.%s = %g %s: outside the joint's limits [%g, %g] (set "
-                  "initial.beyond_limits: true to start there on purpose)",
-                  dof.c_str(), value, f.type == models::JointType::Revolute ? "deg" : "m",
-                  f.lower * scale, f.upper * scale);
-    throw ScenarioError(sc.source + text);
-  }
-}
-
 }  // namespace
 
 int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -116,11 +83,12 @@ int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::
       options.equipment.push_back(placeEquipment(*model, e, sc.source));
     engine::AvatarSystem avatar(model, engine::Conversion::Merged, options);
 
-    Eigen::VectorXd q0 =
-        valuesFor(*model, sc.posture, "initial.posture", sc.source, model->neutralPosture());
-    checkInitialPosture(*model, sc, q0);
-    const Eigen::VectorXd u0 = valuesFor(*model, sc.speeds, "initial.speeds", sc.source,
-                                         Eigen::VectorXd::Zero(model->numDofs()));
+    const JointLimitCheck limits{!sc.beyond_limits,
+                                 "set initial.beyond_limits: true to start there on purpose"};
+    Eigen::VectorXd q0 = scenarioPosture(*model, sc.posture, sc.source, "initial.posture",
+                                         model->neutralPosture(), limits);
+    const Eigen::VectorXd u0 = scenarioPosture(*model, sc.speeds, sc.source, "initial.speeds",
+                                               Eigen::VectorXd::Zero(model->numDofs()));
     const int tz = model->findFrame("pelvis_tz");
     if (tz >= 0 && model->frames()[tz].dof >= 0) q0[model->frames()[tz].dof] += sc.height_offset_m;
     if (avatar.hasActuators()) avatar.setController(makeController(avatar, sc, q0));

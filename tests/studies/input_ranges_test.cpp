@@ -243,6 +243,10 @@ TEST(InputRanges, InputsBeyondReasonAreRefusedBeforeAnyWork) {
       {"simulate", "knee_limit.yaml", "initial: {posture: {knee_flexion_r: 400}}\n",
        "outside the joint's limits"},
       {"physiology", "long.yaml", "duration_s: 1e9\n", "duration_s = 1e+09: must lie in"},
+      {"lever", "seat.yaml",
+       "handle: {start: [0.1, -0.3, 0.6], end: [0.1, -0.3, 0.2]}\n"
+       "seat: {posture: {knee_flexion_r: 170}}\n",
+       "seat.posture.knee_flexion_r = 170 deg: outside the joint's limits"},
   };
   for (const Case& c : cases) {
     std::ofstream(dir / c.file) << c.yaml;
