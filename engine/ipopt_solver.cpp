@@ -124,24 +124,19 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
   bool eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
-    return guarded("NlpProblem::objective", [&] {
-      f = problem_.objective(x);
-      return finite("NlpProblem::objective", &f, 1, [](int) { return std::string("f"); });
-    });
+    return evaluated(
+        "NlpProblem::objective", &f, 1, [&] { f = problem_.objective(x); },
+        [](int) { return std::string("f"); });
   }
   bool eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number* grad) override {
-    return guarded("NlpProblem::objectiveGradient", [&] {
-      problem_.objectiveGradient(x, grad);
-      return finite("NlpProblem::objectiveGradient", grad, n_,
-                    [this](int i) { return "the derivative by " + problem_.variableName(i); });
-    });
+    return evaluated(
+        "NlpProblem::objectiveGradient", grad, n_, [&] { problem_.objectiveGradient(x, grad); },
+        [this](int i) { return "the derivative by " + problem_.variableName(i); });
   }
   bool eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) override {
-    return guarded("NlpProblem::constraints", [&] {
-      problem_.constraints(x, g);
-      return finite("NlpProblem::constraints", g, m_,
-                    [this](int j) { return problem_.constraintName(j); });
-    });
+    return evaluated(
+        "NlpProblem::constraints", g, m_, [&] { problem_.constraints(x, g); },
+        [this](int j) { return problem_.constraintName(j); });
   }
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Index,
                   Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) override {
@@ -150,14 +145,13 @@ class TnlpAdapter : public Ipopt::TNLP {
       std::copy(cols_.begin(), cols_.end(), j_col);
       return true;
     }
-    return guarded("NlpProblem::jacobianValues", [&] {
-      problem_.jacobianValues(x, values);
-      return finite("NlpProblem::jacobianValues", values, static_cast<int>(rows_.size()),
-                    [this](int k) {
-                      return "d " + problem_.constraintName(rows_[k]) + " / d " +
-                             problem_.variableName(cols_[k]);
-                    });
-    });
+    return evaluated(
+        "NlpProblem::jacobianValues", values, static_cast<int>(rows_.size()),
+        [&] { problem_.jacobianValues(x, values); },
+        [this](int k) {
+          return "d " + problem_.constraintName(rows_[k]) + " / d " +
+                 problem_.variableName(cols_[k]);
+        });
   }
 
   bool eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
@@ -168,14 +162,13 @@ class TnlpAdapter : public Ipopt::TNLP {
       std::copy(hess_cols_.begin(), hess_cols_.end(), j_col);
       return true;
     }
-    return guarded("NlpProblem::hessianValues", [&] {
-      problem_.hessianValues(x, obj_factor, lambda, values);
-      return finite("NlpProblem::hessianValues", values, static_cast<int>(hess_rows_.size()),
-                    [this](int k) {
-                      return "the second derivative by " + problem_.variableName(hess_rows_[k]) +
-                             " and " + problem_.variableName(hess_cols_[k]);
-                    });
-    });
+    return evaluated(
+        "NlpProblem::hessianValues", values, static_cast<int>(hess_rows_.size()),
+        [&] { problem_.hessianValues(x, obj_factor, lambda, values); },
+        [this](int k) {
+          return "the second derivative by " + problem_.variableName(hess_rows_[k]) + " and " +
+                 problem_.variableName(hess_cols_[k]);
+        });
   }
 
   bool usesProblemHessian() const { return exact_hessian_; }
@@ -185,6 +178,7 @@ class TnlpAdapter : public Ipopt::TNLP {
                              Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.iterations = iter;
+    if (!result_.callback_error.empty()) return false;
     return !options_.progress || options_.progress(iter, obj_value, inf_pr);
   }
 
@@ -202,22 +196,19 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
  private:
-  /// Runs a callback; an exception it throws is kept in the result and stops the solve.
-  template <class Callback>
-  bool guarded(const char* name, const Callback& callback) {
+  /// Runs `evaluate`, which fills the `count` entries of `values`. An exception it throws, or its
+  /// first non-finite entry (named by `describe(index)`), is kept in the result, and false is
+  /// returned: Ipopt then backs off from the point (a non-finite value) or stops (an exception).
+  template <class Evaluate, class Describe>
+  bool evaluated(const char* name, const double* values, int count, const Evaluate& evaluate,
+                 const Describe& describe) {
     try {
-      return callback();
+      evaluate();
     } catch (const std::exception& e) {
       if (result_.callback_error.empty())
         result_.callback_error = std::string(name) + " threw: " + e.what();
       return false;
     }
-  }
-
-  /// True if all `count` values are finite; else records the first non-finite one, named by
-  /// `describe(index)`, and returns false (Ipopt then backs off from the point).
-  template <class Describe>
-  bool finite(const char* name, const double* values, int count, const Describe& describe) {
     for (int k = 0; k < count; ++k) {
       if (std::isfinite(values[k])) continue;
       if (result_.invalid_number.empty()) {
@@ -296,7 +287,9 @@ IpoptResult solveWithIpopt(NlpProblem& problem, const IpoptOptions& o) {
 
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   result.status = statusName(status);
-  result.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  result.success =
+      (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
+      result.callback_error.empty();
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
     result.iterations = stats->IterationCount();
   }

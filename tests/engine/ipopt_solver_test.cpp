@@ -113,15 +113,17 @@ TEST(IpoptSolver, ProgressCallbackSeesEveryIterationAndCanStop) {
   EXPECT_THROW(solveWithIpopt(problem, bad), std::invalid_argument);
 }
 
-/// HS071 whose second constraint turns to NaN (or throws) once x1 moves past `threshold`: a model
-/// that breaks part-way through a solve.
+/// HS071 whose second constraint turns to NaN (or throws) from its evaluation number `first_bad`
+/// (0: the first) on, or at that evaluation only: a model that breaks part-way through a solve.
 class BrokenHs071 : public Hs071 {
  public:
   enum class Fault { Nan, Throw };
-  BrokenHs071(Fault fault, double threshold) : fault_(fault), threshold_(threshold) {}
+  BrokenHs071(Fault fault, int first_bad, bool once = false)
+      : fault_(fault), first_bad_(first_bad), once_(once) {}
   void constraints(const double* x, double* g) override {
     Hs071::constraints(x, g);
-    if (x[1] < threshold_) return;
+    const int evaluation = evaluations_++;
+    if (evaluation < first_bad_ || (once_ && evaluation > first_bad_)) return;
     if (fault_ == Fault::Throw) throw std::runtime_error("the model diverged");
     g[1] = std::nan("");
   }
@@ -131,24 +133,48 @@ class BrokenHs071 : public Hs071 {
 
  private:
   Fault fault_;
-  double threshold_;
+  int first_bad_;
+  bool once_;
+  int evaluations_ = 0;
 };
 
 TEST(IpoptSolver, ANanFromACallbackIsCaughtAndNamedAtItsSource) {
   // The solve cannot start and says where the NaN came from.
-  BrokenHs071 always(BrokenHs071::Fault::Nan, -INFINITY);
+  BrokenHs071 always(BrokenHs071::Fault::Nan, 0);
   const IpoptResult r = solveWithIpopt(always);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.invalid_number,
             "NlpProblem::constraints returned nan for the sum of squares at iteration 0");
 }
 
+TEST(IpoptSolver, IpoptBacksOffFromAPointWhereACallbackReturnedNan) {
+  // One NaN part-way: Ipopt shortens the step and still converges to HS071's solution; the NaN is
+  // recorded with its iteration.
+  BrokenHs071 once(BrokenHs071::Fault::Nan, 4, true);
+  const IpoptResult r = solveWithIpopt(once);
+  ASSERT_TRUE(r.success) << r.status;
+  EXPECT_NEAR(r.objective, 17.0140173, 1e-6);
+  EXPECT_EQ(r.invalid_number.rfind("NlpProblem::constraints returned nan for the sum of squares "
+                                   "at iteration ",
+                                   0),
+            0u)
+      << r.invalid_number;
+  EXPECT_EQ(r.invalid_number.find("at iteration 0"), std::string::npos) << r.invalid_number;
+}
+
 TEST(IpoptSolver, AnExceptionFromACallbackStopsTheSolveWithItsMessage) {
-  BrokenHs071 problem(BrokenHs071::Fault::Throw, -INFINITY);
-  IpoptResult r;
-  EXPECT_NO_THROW(r = solveWithIpopt(problem));
-  EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.callback_error, "NlpProblem::constraints threw: the model diverged");
+  for (int first_bad : {0, 4}) {
+    // At the start, and part-way through a solve that would otherwise recover from one bad point.
+    BrokenHs071 problem(BrokenHs071::Fault::Throw, first_bad, true);
+    IpoptResult r;
+    EXPECT_NO_THROW(r = solveWithIpopt(problem));
+    EXPECT_FALSE(r.success) << first_bad;
+    EXPECT_EQ(r.callback_error, "NlpProblem::constraints threw: the model diverged");
+    if (first_bad > 0) {
+      EXPECT_EQ(r.status, "User_Requested_Stop");
+      EXPECT_GT(r.iterations, 0);
+    }
+  }
 }
 
 }  // namespace
