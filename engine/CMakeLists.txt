@@ -14,6 +14,8 @@ add_library(dhsim_engine
   hermite_simpson_transcription.cpp
   human_performance_measures.cpp
   posture_prediction.cpp
+  multibody/multibody_twin.cpp
+  multibody/inverse_dynamics_derivatives.cpp
 )
 target_include_directories(dhsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_engine

@@ -17,7 +17,6 @@
 namespace dhsim::engine {
 namespace {
 
-constexpr double kGravity_m_s2 = 9.80665;
 /// Tolerances deciding whether DH rows meet exactly enough to be merged into one mobilizer.
 constexpr double kZeroLength_m = 1e-12;
 constexpr double kOrthogonal = 1e-12;
@@ -78,6 +77,9 @@ struct AvatarSystem::Impl {
   std::vector<int> dof_u;        ///< DOF -> Simbody q and u index (all mobilizers have nq = nu)
   std::vector<double> dof_sign;  ///< DOF -> sign
   std::vector<int> frame_body;   ///< frame -> our body index, -1 inside a merged joint
+  std::vector<int> body_frame;   ///< our body index -> the DH frame at its origin (ground: -1)
+  std::vector<ExternalLoad> external_load_list;
+  std::vector<PassiveJoint> passive_joints;
   std::vector<Eigen::Isometry3d> X_BF;  ///< frame pose in its body
   std::vector<int> point_body;
   std::vector<SimTK::Vec3> point_station_B;
@@ -291,6 +293,8 @@ AvatarSystem::AvatarSystem(std::shared_ptr<const models::AvatarModel> model, Con
 
   // Hand the plan to Simbody.
   im.mobods.push_back(SimTK::GroundIndex);
+  im.body_frame.assign(1, -1);
+  for (const MobilizerPlan& plan : plans) im.body_frame.push_back(plan.frames.back());
   for (size_t p = 0; p < plans.size(); ++p) {
     const MobilizerPlan& plan = plans[p];
     const size_t b = p + 1;
@@ -322,7 +326,7 @@ AvatarSystem::AvatarSystem(std::shared_ptr<const models::AvatarModel> model, Con
     for (int f : plan.frames) info.dofs.push_back(frames[f].dof);
   }
   if (options_.gravity)
-    SimTK::Force::Gravity(im.forces, im.matter, SimTK::Vec3(0.0, 0.0, -kGravity_m_s2));
+    SimTK::Force::Gravity(im.forces, im.matter, SimTK::Vec3(0.0, 0.0, -kStandardGravity_m_s2));
   im.system.realizeTopology();
 
   const SimTK::State& state = im.system.getDefaultState();
@@ -363,16 +367,26 @@ void AvatarSystem::addForceElements() {
       if (isGlobalDof(k)) continue;
       const models::DhFrame& f = m.dof(k);
       const double inertia = im.neutral_inertia[k];
+      PassiveJoint j;
+      j.dof = k;
+      j.lower = f.lower;
+      j.upper = f.upper;
+      j.neutral = f.neutral;
+      j.stop_gain = inertia * w_stop * w_stop;
+      j.stop_width = o.stop_width_rad;
+      j.stiffness = o.stiffness ? f.stiffness : 0.0;
+      j.damping = 2.0 * o.damping_ratio * inertia * w_damp;
+      im.passive_joints.push_back(j);
       PassiveJointParameters p;
       p.u_index = im.dof_u[k];
       p.sign = im.dof_sign[k];
-      p.lower = f.lower;
-      p.upper = f.upper;
-      p.neutral = f.neutral;
-      p.stop_gain = inertia * w_stop * w_stop;
-      p.stop_width = o.stop_width_rad;
-      p.stiffness = o.stiffness ? f.stiffness : 0.0;
-      p.damping = 2.0 * o.damping_ratio * inertia * w_damp;
+      p.lower = j.lower;
+      p.upper = j.upper;
+      p.neutral = j.neutral;
+      p.stop_gain = j.stop_gain;
+      p.stop_width = j.stop_width;
+      p.stiffness = j.stiffness;
+      p.damping = j.damping;
       joints.push_back(p);
     }
     SimTK::Force::Custom(im.forces, new PassiveJointForce(std::move(joints)));
@@ -722,7 +736,7 @@ const Eigen::VectorXd& AvatarSystem::neutralJointInertia() const {
 }
 
 double AvatarSystem::bodyWeight_N() const {
-  return totalMass_kg() * kGravity_m_s2;
+  return totalMass_kg() * kStandardGravity_m_s2;
 }
 
 bool AvatarSystem::hasActuators() const {
@@ -790,6 +804,25 @@ void AvatarSystem::setExternalLoads(const std::vector<ExternalLoad>& loads) {
     resolved.push_back({load, impl_->mobods[impl_->point_body[p]], impl_->point_station_B[p]});
   }
   impl_->external_loads->setLoads(std::move(resolved));
+  impl_->external_load_list = loads;
+}
+
+const std::vector<PassiveJoint>& AvatarSystem::passiveJoints() const {
+  return impl_->passive_joints;
+}
+
+const std::vector<ExternalLoad>& AvatarSystem::externalLoads() const {
+  return impl_->external_load_list;
+}
+
+std::vector<ContactSphereInfo> AvatarSystem::contactSpheres() const {
+  std::vector<ContactSphereInfo> out;
+  for (const ContactSphere& s : impl_->contact.spheres()) {
+    const int frame = impl_->body_frame[s.body];
+    out.push_back(
+        {s.group, frame, Eigen::Vector3d(s.centre_B[0], s.centre_B[1], s.centre_B[2]), s.radius_m});
+  }
+  return out;
 }
 
 int AvatarSystem::numContactSpheres() const {

@@ -46,6 +46,28 @@ struct PointForce {
   Eigen::Vector3d force_G_N = Eigen::Vector3d::Zero();  ///< N, ground frame
 };
 
+/// Standard gravity, m/s^2 (along -z of ground).
+inline constexpr double kStandardGravity_m_s2 = 9.80665;
+
+/// The passive moment of one DOF as built (system_options.h: PassiveJointOptions), DH sense.
+struct PassiveJoint {
+  int dof = -1;
+  double lower = 0.0, upper = 0.0, neutral = 0.0;  ///< rad or m
+  double stop_gain = 0.0;                          ///< k, N m/rad (N/m)
+  double stop_width = 0.0;                         ///< w, rad (m)
+  double stiffness = 0.0;                          ///< K, N m/rad (N/m)
+  double damping = 0.0;                            ///< c, N m s/rad (N s/m)
+};
+
+/// A contact sphere of the system, fixed in a DH frame; the ground parameters are
+/// options().contact.
+struct ContactSphereInfo {
+  std::string group;  ///< "foot_r", "hand_l", ...
+  int frame = -1;     ///< AvatarModel frame the sphere moves with
+  Eigen::Vector3d centre_F_m = Eigen::Vector3d::Zero();  ///< in that frame
+  double radius_m = 0.0;
+};
+
 /// One mobilizer of the built tree.
 struct MobilizerInfo {
   std::string kind;           ///< "Pin", "Slider", "Universal", "Gimbal", "Translation"
@@ -147,6 +169,8 @@ class AvatarSystem {
   /// Diagonal of M (DH coordinates) at the neutral posture: the inertia each joint moves,
   /// kg m^2 (revolute) or kg (prismatic). Passive forces and controller gains scale with it.
   const Eigen::VectorXd& neutralJointInertia() const;
+  /// The passive joints (empty unless options.passive.enabled).
+  const std::vector<PassiveJoint>& passiveJoints() const;
   /// Total weight of body and equipment, N.
   double bodyWeight_N() const;
 
@@ -173,8 +197,11 @@ class AvatarSystem {
   /// Loads applied at named points during simulations; replaces any earlier set.
   void setExternalLoads(const std::vector<ExternalLoad>& loads);
   bool hasExternalLoads() const;
+  /// The loads of the last setExternalLoads.
+  const std::vector<ExternalLoad>& externalLoads() const;
 
   int numContactSpheres() const;
+  std::vector<ContactSphereInfo> contactSpheres() const;
   /// Ground reaction per contact group ("foot_r", "foot_l", ...), state realized to Velocity.
   std::vector<ContactLoad> contactLoads(const SimTK::State& state) const;
 

@@ -16,4 +16,14 @@ struct ContactLoad {
   bool in_contact = false;  ///< vertical force of at least 1 N
 };
 
+/// Sets `in_contact` and `cop_G_m` from the load's force and moment.
+inline void setCentreOfPressure(ContactLoad& load) {
+  load.in_contact = load.force_G_N.z() >= 1.0;
+  load.cop_G_m = Eigen::Vector3d::Zero();
+  if (load.in_contact) {
+    load.cop_G_m = Eigen::Vector3d(-load.moment_G_Nm.y() / load.force_G_N.z(),
+                                   load.moment_G_Nm.x() / load.force_G_N.z(), 0.0);
+  }
+}
+
 }  // namespace dhsim::engine

@@ -54,8 +54,7 @@ std::vector<ContactLoad> GroundContact::loads(const SimTK::State& state,
     }
     load.force_G_N = Eigen::Vector3d(f[0], f[1], f[2]);
     load.moment_G_Nm = Eigen::Vector3d(m[0], m[1], m[2]);
-    load.in_contact = f[2] >= 1.0;
-    if (load.in_contact) load.cop_G_m = Eigen::Vector3d(-m[1] / f[2], m[0] / f[2], 0.0);
+    setCentreOfPressure(load);
     out.push_back(load);
   }
   return out;

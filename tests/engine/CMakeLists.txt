@@ -13,4 +13,5 @@ dhsim_add_test(dhsim_engine_tests
     collocation_problem_test.cpp
     human_performance_measures_test.cpp
     posture_prediction_test.cpp
+    multibody/multibody_twin_test.cpp
   LIBS dhsim_engine dhsim_controllers dhsim_test_support assimp::assimp)

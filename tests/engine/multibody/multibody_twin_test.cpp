@@ -1,0 +1,210 @@
+// The differentiable twin against Simbody, for both built-in avatars with passive joints, twelve
+// foot spheres and two palm spheres, a backpack and an external point load, at random states
+// within the joint limits with the lowest sphere pressed into the floor and every sphere sliding:
+// inverse dynamics, contact loads, point positions and Jacobians equal to Simbody's; the exact
+// derivatives of inverse dynamics equal to central differences of Simbody's inverse dynamics,
+// entry by entry.
+
+#include <gtest/gtest.h>
+
+#include <Simbody.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/avatar_system.h"
+#include "engine/multibody/inverse_dynamics_derivatives.h"
+#include "engine/multibody/multibody_twin.h"
+#include "tests/engine/builtin_avatars.h"
+#include "tests/engine/collocation_fixtures.h"
+
+namespace dhsim::engine {
+namespace {
+
+/// A system with every force element the twin models.
+std::unique_ptr<AvatarSystem> fullSystem(bool with_hands) {
+  AvatarSystemOptions o;
+  o.passive.enabled = true;
+  o.contact.feet = true;
+  o.contact.hands = true;
+  EquipmentItem pack;
+  pack.name = "backpack";
+  pack.segment = "thorax_upper";
+  pack.mass_kg = 20.0;
+  pack.com_m = Eigen::Vector3d(-0.05, -0.2, 0.1);
+  pack.inertia_kg_m2 = Eigen::Vector3d(0.4, 0.3, 0.2).asDiagonal();
+  o.equipment.push_back(pack);
+  auto avatar =
+      std::make_unique<AvatarSystem>(test::builtinAvatar(with_hands), Conversion::Merged, o);
+  avatar->setExternalLoads(
+      {{"grip_r", [](double t) { return Eigen::Vector3d(30.0 * t, -12.0, 45.0); },
+        [](double t) { return Eigen::Vector3d(1.5, 2.0 * t, -0.7); }}});
+  return avatar;
+}
+
+/// A random state: every DOF within its limits (the stops' exponential region left out), the
+/// lowest contact sphere 4 mm into the floor, speeds up to 1.5 rad/s or m/s so that spheres slide,
+/// accelerations up to 5.
+struct RandomState {
+  Eigen::VectorXd q, u, udot;
+  double t_s = 0.0;
+};
+RandomState randomState(const AvatarSystem& avatar, const MultibodyTwin& twin, std::mt19937& rng) {
+  const models::AvatarModel& m = avatar.model();
+  std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
+  RandomState s;
+  const int n = m.numDofs();
+  s.q = m.neutralPosture();
+  for (int k = 0; k < n; ++k) {
+    if (avatar.isGlobalDof(k)) {
+      s.q[k] += 0.3 * sym(rng);
+      continue;
+    }
+    const models::DhFrame& f = m.dof(k);
+    s.q[k] = f.lower + (0.05 + 0.9 * unit(rng)) * (f.upper - f.lower);
+  }
+  const int tz = m.dofIndex("pelvis_tz");
+  double lowest = INFINITY;
+  for (const ContactSphereInfo& sphere : twin.contactSpheres()) {
+    const Eigen::Isometry3d X = m.framePose(s.q, sphere.frame);
+    lowest = std::min(lowest, (X * sphere.centre_F_m).z() - sphere.radius_m);
+  }
+  s.q[tz] += -lowest - 0.004;
+  s.u = 1.5 * Eigen::VectorXd::NullaryExpr(n, [&] { return sym(rng); });
+  s.udot = 5.0 * Eigen::VectorXd::NullaryExpr(n, [&] { return sym(rng); });
+  s.t_s = unit(rng);
+  return s;
+}
+
+SimTK::State simbodyState(const AvatarSystem& avatar, const RandomState& s) {
+  SimTK::State state = avatar.makeState();
+  state.setTime(s.t_s);
+  avatar.setQ(state, s.q);
+  avatar.setU(state, s.u);
+  return state;
+}
+
+class MultibodyTwinTest : public ::testing::TestWithParam<bool> {};
+
+TEST_P(MultibodyTwinTest, EqualsSimbodyAtRandomStatesWithContact) {
+  const auto avatar = fullSystem(GetParam());
+  const MultibodyTwin twin(*avatar);
+  const models::AvatarModel& m = avatar->model();
+  std::mt19937 rng(11);
+  int pressed = 0, sliding = 0;  // states with a group pushed up by > 5 N, pushed sideways by > 1 N
+  for (int trial = 0; trial < 100; ++trial) {
+    bool pushed_up = false, pushed_sideways = false;
+    const RandomState s = randomState(*avatar, twin, rng);
+    const SimTK::State state = simbodyState(*avatar, s);
+    const std::string where = "state " + std::to_string(trial);
+
+    const Eigen::VectorXd tau_simbody = avatar->inverseDynamics(state, s.udot);
+    const Eigen::VectorXd tau = twin.inverseDynamics(s.q, s.u, s.udot, twin.externalLoadsAt(s.t_s));
+    test::expectEntriesMatch(tau, tau_simbody, 0.0, 1e-10 * tau_simbody.cwiseAbs().maxCoeff(),
+                             where + ": inverse dynamics");
+
+    const std::vector<ContactLoad> simbody_loads = avatar->contactLoads(state);
+    const std::vector<ContactLoad> loads = twin.contactLoads(s.q, s.u);
+    ASSERT_EQ(loads.size(), simbody_loads.size());
+    for (size_t g = 0; g < loads.size(); ++g) {
+      ASSERT_EQ(loads[g].group, simbody_loads[g].group);
+      const double scale = std::max(1.0, simbody_loads[g].force_G_N.norm());
+      test::expectEntriesMatch(loads[g].force_G_N, simbody_loads[g].force_G_N, 0.0, 1e-10 * scale,
+                               where + ": contact force of " + loads[g].group);
+      test::expectEntriesMatch(loads[g].moment_G_Nm, simbody_loads[g].moment_G_Nm, 0.0,
+                               1e-10 * scale, where + ": contact moment of " + loads[g].group);
+      pushed_up = pushed_up || simbody_loads[g].force_G_N.z() > 5.0;
+      pushed_sideways = pushed_sideways || simbody_loads[g].force_G_N.head<2>().norm() > 1.0;
+    }
+    pressed += pushed_up;
+    sliding += pushed_sideways;
+
+    for (int p = 0; p < static_cast<int>(m.points().size()); ++p) {
+      test::expectEntriesMatch(twin.pointPosition(s.q, p), avatar->pointPosition(state, p), 0.0,
+                               1e-12, where + ": position of " + m.points()[p].name);
+      test::expectEntriesMatch(twin.pointJacobian(s.q, p), avatar->pointJacobian(state, p), 0.0,
+                               1e-12, where + ": Jacobian of " + m.points()[p].name);
+    }
+  }
+  // The states exercised what they claim: spheres pressed into the floor and sliding on it (in
+  // the others the lowest sphere moves up and away fast enough to lift the smoothed force).
+  EXPECT_GE(pressed, 50);
+  EXPECT_GE(sliding, 50);
+}
+
+TEST_P(MultibodyTwinTest, DerivativesEqualCentralDifferencesOfSimbody) {
+  const auto avatar = fullSystem(GetParam());
+  const MultibodyTwin twin(*avatar);
+  const int n = avatar->numDofs();
+  InverseDynamicsDerivatives derivatives(twin);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 100; ++trial) {
+    const RandomState s = randomState(*avatar, twin, rng);
+    const std::string where = "state " + std::to_string(trial);
+    derivatives.compute(s.q, s.u, s.udot, twin.externalLoadsAt(s.t_s));
+    SimTK::State state = simbodyState(*avatar, s);
+    const Eigen::VectorXd tau_simbody = avatar->inverseDynamics(state, s.udot);
+    test::expectEntriesMatch(derivatives.tau(), tau_simbody, 0.0,
+                             1e-10 * tau_simbody.cwiseAbs().maxCoeff(), where + ": tau");
+
+    // Central differences of Simbody's inverse dynamics, column by column.
+    const double h = 1e-6;
+    Eigen::MatrixXd by_q(n, n), by_u(n, n), by_udot(n, n);
+    for (int c = 0; c < n; ++c) {
+      RandomState plus = s, minus = s;
+      plus.q[c] += h;
+      minus.q[c] -= h;
+      by_q.col(c) = (avatar->inverseDynamics(simbodyState(*avatar, plus), s.udot) -
+                     avatar->inverseDynamics(simbodyState(*avatar, minus), s.udot)) /
+                    (2 * h);
+      plus = s;
+      minus = s;
+      plus.u[c] += h;
+      minus.u[c] -= h;
+      by_u.col(c) = (avatar->inverseDynamics(simbodyState(*avatar, plus), s.udot) -
+                     avatar->inverseDynamics(simbodyState(*avatar, minus), s.udot)) /
+                    (2 * h);
+      Eigen::VectorXd a_plus = s.udot, a_minus = s.udot;
+      a_plus[c] += h;
+      a_minus[c] -= h;
+      by_udot.col(c) =
+          (avatar->inverseDynamics(state, a_plus) - avatar->inverseDynamics(state, a_minus)) /
+          (2 * h);
+    }
+    // Roundoff of a difference of torques of size |tau| over 2h, and the step's truncation.
+    const double absolute = 1e-7 * std::max(1.0, tau_simbody.cwiseAbs().maxCoeff());
+    test::expectEntriesMatch(derivatives.tauByQ(), by_q, 1e-5, absolute, where + ": d tau / d q");
+    test::expectEntriesMatch(derivatives.tauByU(), by_u, 1e-5, absolute, where + ": d tau / d u");
+    test::expectEntriesMatch(derivatives.tauByUDot(), by_udot, 1e-5, absolute,
+                             where + ": d tau / d udot");
+    test::expectEntriesMatch(derivatives.tauByUDot(), avatar->massMatrix(state), 0.0, 1e-10,
+                             where + ": the mass matrix");
+    if (::testing::Test::HasFailure()) return;
+  }
+}
+
+TEST(InverseDynamicsDerivatives, ColumnsAreTheNamedDofs) {
+  const auto avatar = fullSystem(false);
+  const MultibodyTwin twin(*avatar);
+  std::mt19937 rng(2);
+  const RandomState s = randomState(*avatar, twin, rng);
+  const std::vector<int> some = {avatar->model().dofIndex("knee_flexion_r"),
+                                 avatar->model().dofIndex("pelvis_tz"), 0};
+  InverseDynamicsDerivatives all(twin), subset(twin, some);
+  all.compute(s.q, s.u, s.udot);
+  subset.compute(s.q, s.u, s.udot);
+  for (size_t c = 0; c < some.size(); ++c) {
+    EXPECT_EQ(subset.tauByQ().col(c), all.tauByQ().col(some[c]));
+    EXPECT_EQ(subset.tauByU().col(c), all.tauByU().col(some[c]));
+    EXPECT_EQ(subset.tauByUDot().col(c), all.tauByUDot().col(some[c]));
+  }
+  EXPECT_THROW(InverseDynamicsDerivatives(twin, {avatar->numDofs()}), std::invalid_argument);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinAvatars, MultibodyTwinTest, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& case_info) {
+                           return std::string(case_info.param ? "Dof105" : "Dof55");
+                         });
+
+}  // namespace
+}  // namespace dhsim::engine
