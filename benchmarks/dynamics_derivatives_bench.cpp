@@ -11,6 +11,7 @@
 #include <random>
 
 #include "engine/avatar_system.h"
+#include "engine/multibody/dual_inverse_dynamics_derivatives.h"
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"
 #include "models/avatar_scaling.h"
@@ -95,5 +96,19 @@ void BM_DynamicsDerivatives(benchmark::State& bm) {
   }
 }
 BENCHMARK(BM_DynamicsDerivatives)->Name("DynamicsDerivatives/dof55")->Unit(benchmark::kMicrosecond);
+
+void BM_DualDynamicsDerivatives(benchmark::State& bm) {
+  TwinFixture f = makeTwinFixture();
+  engine::DualInverseDynamicsDerivatives derivatives(*f.twin);
+  int64_t i = 0;
+  for (auto _ : bm) {
+    f.q[0] += (i++ % 2 == 0) ? 1e-6 : -1e-6;
+    derivatives.compute(f.q, f.u, f.udot);
+    benchmark::DoNotOptimize(derivatives.tauByQ().data());
+  }
+}
+BENCHMARK(BM_DualDynamicsDerivatives)
+    ->Name("DualDynamicsDerivatives/dof55")
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

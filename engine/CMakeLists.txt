@@ -15,6 +15,7 @@ add_library(dhsim_engine
   human_performance_measures.cpp
   posture_prediction.cpp
   multibody/multibody_twin.cpp
+  multibody/dual_inverse_dynamics_derivatives.cpp
   multibody/inverse_dynamics_derivatives.cpp
 )
 target_include_directories(dhsim_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,64 +1,242 @@
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 
-#include <numeric>
+#include <algorithm>
 #include <stdexcept>
-#include <string>
+
+#include "engine/multibody/dual.h"
 
 namespace dhsim::engine {
+namespace {
 
-InverseDynamicsDerivatives::InverseDynamicsDerivatives(const MultibodyTwin& twin,
-                                                       std::vector<int> columns)
-    : twin_(twin), columns_(std::move(columns)), workspace_(twin) {
-  const int n = twin.numDofs();
-  if (columns_.empty()) {
-    columns_.resize(n);
-    std::iota(columns_.begin(), columns_.end(), 0);
+using ContactDual = Dual<9>;  // by the sphere's centre, angular velocity and centre velocity
+
+SpatialVector spatial(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
+  SpatialVector s;
+  s << top, bottom;
+  return s;
+}
+
+}  // namespace
+
+InverseDynamicsDerivatives::InverseDynamicsDerivatives(const MultibodyTwin& twin)
+    : twin_(twin), positions_(twin) {
+  const int nf = twin.numFrames(), n = twin.numDofs();
+  const std::vector<TwinFrame>& frames = twin.frames();
+  path_.resize(nf);
+  size_t longest = 0;
+  for (int f = 0; f < nf; ++f) {
+    if (frames[f].parent >= 0) path_[f] = path_[frames[f].parent];
+    if (frames[f].dof >= 0) path_[f].push_back(frames[f].dof);
+    longest = std::max(longest, path_[f].size());
   }
-  for (int c : columns_) {
-    if (c < 0 || c >= n)
-      throw std::invalid_argument("InverseDynamicsDerivatives: column DOF " + std::to_string(c) +
-                                  " outside [0, " + std::to_string(n) + ")");
+  descendants_.resize(n);
+  for (int f = 0; f < nf; ++f) {
+    if (frames[f].dof < 0) continue;
+    const std::vector<int>& path = path_[f];
+    for (size_t a = 0; a + 1 < path.size(); ++a) descendants_[path[a]].push_back(frames[f].dof);
   }
-  q_.resize(n);
-  u_.resize(n);
-  udot_.resize(n);
-  tau_dual_.resize(n);
+  axis_.resize(n);
+  axis_inertia_.resize(n);
+  axis_bias_.resize(n);
+  for (auto* v : {&velocity_, &acceleration_, &momentum_, &inertial_force_, &external_})
+    v->resize(nf);
+  inertia_.resize(nf);
+  bias_.resize(nf);
+  phi_by_q_.resize(6, static_cast<Eigen::Index>(longest));
+  phi_by_u_.resize(6, static_cast<Eigen::Index>(longest));
   tau_.resize(n);
-  const int nc = static_cast<int>(columns_.size());
-  tau_q_.resize(n, nc);
-  tau_u_.resize(n, nc);
-  tau_udot_.resize(n, nc);
+  tau_q_.resize(n, n);
+  tau_u_.resize(n, n);
+  mass_.resize(n, n);
+}
+
+void InverseDynamicsDerivatives::addExternalForceDerivatives(
+    int frame, const SpatialVector& phi, const Eigen::Matrix<double, 6, Eigen::Dynamic>& phi_by_q,
+    const Eigen::Matrix<double, 6, Eigen::Dynamic>* phi_by_u) {
+  const std::vector<int>& path = path_[frame];
+  const int length = static_cast<int>(path.size());
+  for (int a = 0; a < length; ++a) {
+    const int k = path[a];
+    const SpatialVector turned = crossForce(axis_[k], phi);
+    for (int c = 0; c < length; ++c) {
+      const int i = path[c];
+      // Below k the axis S_i turns with q_k too.
+      tau_q_(i, k) -=
+          c >= a ? axis_[i].dot(phi_by_q.col(a) - turned) : axis_[i].dot(phi_by_q.col(a));
+      if (phi_by_u) tau_u_(i, k) -= axis_[i].dot(phi_by_u->col(a));
+    }
+  }
 }
 
 void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
                                          const Eigen::VectorXd& udot,
                                          const std::vector<TwinPointLoad>& loads) {
-  const int n = twin_.numDofs();
+  const int n = twin_.numDofs(), nf = twin_.numFrames();
   if (q.size() != n || u.size() != n || udot.size() != n)
     throw std::invalid_argument(
         "InverseDynamicsDerivatives::compute: q, u and udot need numDofs entries");
-  const int nc = static_cast<int>(columns_.size());
-  const int directions = 3 * nc;  // (q, u, udot) of every column
-  for (int first = 0; first < directions; first += kDirections) {
-    for (int k = 0; k < n; ++k) {
-      q_[k] = Dual(q[k], Dual::DerType::Zero());
-      u_[k] = Dual(u[k], Dual::DerType::Zero());
-      udot_[k] = Dual(udot[k], Dual::DerType::Zero());
+  const std::vector<TwinFrame>& frames = twin_.frames();
+  twinPositions(twin_, q.data(), positions_);
+  const SpatialVector a_ground =
+      spatial(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, twin_.gravity_m_s2()));
+
+  // Spatial axes, velocities, accelerations; each frame's inertia, momentum, inertial force and
+  // bias matrix (v x*) I - I (v x).
+  for (int f = 0; f < nf; ++f) {
+    const TwinFrame& row = frames[f];
+    const int parent = row.parent;
+    SpatialVector v = parent >= 0 ? velocity_[parent] : SpatialVector::Zero();
+    SpatialVector a = parent >= 0 ? acceleration_[parent] : a_ground;
+    if (row.dof >= 0) {
+      const Eigen::Vector3d z =
+          parent >= 0 ? Eigen::Vector3d(positions_.R_GF[parent].col(2)) : Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d origin =
+          parent >= 0 ? positions_.p_GF_m[parent] : Eigen::Vector3d::Zero();
+      const SpatialVector s =
+          row.prismatic ? spatial(Eigen::Vector3d::Zero(), z) : spatial(z, origin.cross(z));
+      axis_[row.dof] = s;
+      v += s * u[row.dof];
+      a += s * udot[row.dof] + crossMotion(v, s) * u[row.dof];
     }
-    const int last = std::min(directions, first + kDirections);
-    for (int d = first; d < last; ++d) {
-      std::vector<Dual>& x = d % 3 == 0 ? q_ : (d % 3 == 1 ? u_ : udot_);
-      x[columns_[d / 3]].derivatives()[d - first] = 1.0;
+    velocity_[f] = v;
+    acceleration_[f] = a;
+    external_[f].setZero();
+    if (row.mass_kg == 0.0) {
+      inertia_[f].setZero();
+      bias_[f].setZero();
+      momentum_[f].setZero();
+      inertial_force_[f].setZero();
+      continue;
     }
-    twinInverseDynamics(twin_, q_.data(), u_.data(), udot_.data(), loads, workspace_,
-                        tau_dual_.data());
-    for (int d = first; d < last; ++d) {
-      Eigen::MatrixXd& out = d % 3 == 0 ? tau_q_ : (d % 3 == 1 ? tau_u_ : tau_udot_);
-      for (int r = 0; r < n; ++r) out(r, d / 3) = tau_dual_[r].derivatives()[d - first];
+    const Eigen::Matrix3d& R = positions_.R_GF[f];
+    const Eigen::Vector3d& p = positions_.p_GF_m[f];
+    const Eigen::Vector3d h_frame = R * row.first_moment_F_kg_m;
+    const Eigen::Vector3d h_ground = row.mass_kg * p + h_frame;
+    const Eigen::Matrix3d cross_frame = crossMatrix(h_frame), cross_ground = crossMatrix(h_ground);
+    const Eigen::Matrix3d inertia_O =
+        R * row.inertia_F_kg_m2 * R.transpose() +
+        (cross_frame * cross_frame - cross_ground * cross_ground) / row.mass_kg;
+    const SpatialMatrix I = spatialInertia(row.mass_kg, h_ground, inertia_O);
+    const SpatialMatrix X = motionCrossMatrix(v);
+    inertia_[f] = I;
+    momentum_[f] = I * v;
+    inertial_force_[f] = I * a + crossForce(v, momentum_[f]);
+    bias_[f] = -X.transpose() * I - I * X;
+  }
+
+  tau_q_.setZero();
+  tau_u_.setZero();
+  mass_.setZero();
+
+  // Contact: the wrench about the ground origin and its derivatives.
+  for (const ContactSphereInfo& s : twin_.contactSpheres()) {
+    const int j = s.frame;
+    const SpatialVector& v_j = velocity_[j];
+    const Eigen::Vector3d p = positions_.R_GF[j] * s.centre_F_m + positions_.p_GF_m[j];
+    const Eigen::Vector3d w = v_j.head<3>(), v_centre = pointVelocity(v_j, p);
+    TwinVec3<ContactDual> p_d, w_d, v_d, force, point;
+    for (int c = 0; c < 3; ++c) {
+      p_d[c] = ContactDual::variable(p[c], c);
+      w_d[c] = ContactDual::variable(w[c], 3 + c);
+      v_d[c] = ContactDual::variable(v_centre[c], 6 + c);
+    }
+    twinContactForce(twin_.contactParameters(), s.radius_m, p_d, w_d, v_d, force, point);
+    const TwinVec3<ContactDual> moment = point.cross(force);
+    SpatialVector phi;
+    Eigen::Matrix<double, 6, 9> g;
+    for (int r = 0; r < 3; ++r) {
+      phi[r] = moment[r].v;
+      phi[3 + r] = force[r].v;
+      for (int c = 0; c < 9; ++c) {
+        g(r, c) = moment[r].d[c];
+        g(3 + r, c) = force[r].d[c];
+      }
+    }
+    external_[j] += phi;
+    const std::vector<int>& path = path_[j];
+    for (size_t a = 0; a < path.size(); ++a) {
+      const int k = path[a];
+      const SpatialVector& s_k = axis_[k];
+      const int parent = frames[twin_.dofFrames()[k]].parent;
+      const SpatialVector v_rel = v_j - (parent >= 0 ? velocity_[parent] : SpatialVector::Zero());
+      const SpatialVector turn = crossMotion(s_k, v_rel);  // d v_j / d q_k
+      const Eigen::Vector3d dp = pointVelocity(s_k, p);
+      const Eigen::Vector3d dv = turn.head<3>().cross(p) + w.cross(dp) + turn.tail<3>();
+      phi_by_q_.col(a) =
+          g.leftCols<3>() * dp + g.middleCols<3>(3) * turn.head<3>() + g.rightCols<3>() * dv;
+      phi_by_u_.col(a) = g.middleCols<3>(3) * s_k.head<3>() + g.rightCols<3>() * dp;
+    }
+    addExternalForceDerivatives(j, phi, phi_by_q_, &phi_by_u_);
+  }
+
+  // Point loads: constant force and moment at a point moving with its frame.
+  const models::AvatarModel& m = twin_.model();
+  for (const TwinPointLoad& load : loads) {
+    const models::Point& point = m.points()[load.point];
+    const int j = point.frame;
+    const Eigen::Vector3d x = positions_.R_GF[j] * point.position_m + positions_.p_GF_m[j];
+    const SpatialVector phi = spatial(x.cross(load.force_G_N) + load.moment_G_Nm, load.force_G_N);
+    external_[j] += phi;
+    const std::vector<int>& path = path_[j];
+    for (size_t a = 0; a < path.size(); ++a) {
+      phi_by_q_.col(a) =
+          spatial(pointVelocity(axis_[path[a]], x).cross(load.force_G_N), Eigen::Vector3d::Zero());
+    }
+    addExternalForceDerivatives(j, phi, phi_by_q_, nullptr);
+  }
+
+  // Composites over each subtree, and tau.
+  for (int f = nf - 1; f >= 0; --f) {
+    const TwinFrame& row = frames[f];
+    if (row.dof >= 0) tau_[row.dof] = axis_[row.dof].dot(inertial_force_[f] - external_[f]);
+    const int parent = row.parent;
+    if (parent < 0) continue;
+    inertia_[parent] += inertia_[f];
+    bias_[parent] += bias_[f];
+    momentum_[parent] += momentum_[f];
+    inertial_force_[parent] += inertial_force_[f];
+    external_[parent] += external_[f];
+  }
+  for (int k = 0; k < n; ++k) {
+    const int f = twin_.dofFrames()[k];
+    axis_inertia_[k] = inertia_[f] * axis_[k];
+    axis_bias_[k] = bias_[f].transpose() * axis_[k];
+  }
+
+  // The rigid bodies' derivatives, DOF k by DOF k.
+  for (int k = 0; k < n; ++k) {
+    const int f = twin_.dofFrames()[k];
+    const int parent = frames[f].parent;
+    const SpatialVector v_p = parent >= 0 ? velocity_[parent] : SpatialVector::Zero();
+    const SpatialVector a_p = parent >= 0 ? acceleration_[parent] : a_ground;
+    const SpatialVector& s = axis_[k];
+    const SpatialVector w = crossMotion(s, v_p);
+    const SpatialVector e = crossMotion(s, a_p) - crossMotion(w, v_p);
+    const SpatialVector by_q = crossForce(s, inertial_force_[f]) -
+                               (inertia_[f] * e + crossForce(w, momentum_[f]) + bias_[f] * w);
+    const SpatialVector by_u = bias_[f] * s - 2.0 * (inertia_[f] * w) + crossForce(s, momentum_[f]);
+    for (int i : path_[f]) {
+      tau_q_(i, k) += axis_[i].dot(by_q);
+      tau_u_(i, k) += axis_[i].dot(by_u);
+      mass_(i, k) = axis_[i].dot(axis_inertia_[k]);
+    }
+    for (int i : descendants_[k]) {
+      const SpatialVector& s_i = axis_[i];
+      const SpatialVector& h_i = momentum_[twin_.dofFrames()[i]];
+      tau_q_(i, k) -= axis_inertia_[i].dot(e) + crossMotion(s_i, w).dot(h_i) + axis_bias_[i].dot(w);
+      tau_u_(i, k) +=
+          axis_bias_[i].dot(s) - 2.0 * axis_inertia_[i].dot(w) + crossMotion(s_i, s).dot(h_i);
+      mass_(i, k) = axis_inertia_[i].dot(s);
     }
   }
-  for (int r = 0; r < n; ++r) tau_[r] = tau_dual_[r].value();
-  if (directions == 0) tau_ = twin_.inverseDynamics(q, u, udot, loads);
+
+  for (const PassiveJoint& p : twin_.passiveJoints()) {
+    const Dual<2> moment =
+        twinPassiveMoment(p, Dual<2>::variable(q[p.dof], 0), Dual<2>::variable(u[p.dof], 1));
+    tau_[p.dof] -= moment.v;
+    tau_q_(p.dof, p.dof) -= moment.d[0];
+    tau_u_(p.dof, p.dof) -= moment.d[1];
+  }
 }
 
 }  // namespace dhsim::engine

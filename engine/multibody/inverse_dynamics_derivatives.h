@@ -1,45 +1,66 @@
 #pragma once
-// tau = ID(q, u, udot) of a MultibodyTwin and its exact first derivatives d tau / d q, d tau / d u
-// and d tau / d udot = M(q), with gravity, passive joints, contact and point loads: forward-mode
-// automatic differentiation through twinInverseDynamics (Eigen's AutoDiffScalar with kDirections
-// derivative directions per pass, so no heap allocation in compute()).
+// tau = ID(q, u, udot) of a MultibodyTwin and its exact first derivatives d tau / d q,
+// d tau / d u and d tau / d udot = M(q), analytic (Carpentier & Mansard 2018, "Analytical
+// derivatives of rigid body dynamics algorithms", in ground-frame spatial algebra), with gravity,
+// passive joints, contact and point loads.
+//
+// With S_k the spatial axis of DOF k, P its parent frame, w_k = S_k x v_P, e_k = S_k x a_P -
+// w_k x v_P, and over the subtree of k the composite inertia Ic, momentum h, inertial force F and
+// Bc = sum (v_j x*) I_j - I_j (v_j x):
+//   d tau_i / d q_k   = S_i . [S_k x* F_k - Ic_k e_k - w_k x* h_k - Bc_k w_k]  (i ancestor of k
+//                       or k), -S_i . [Ic_i e_k + w_k x* h_i + Bc_i w_k]      (i descendant of k),
+//   d tau_i / d u_k   = S_i . [Bc_m S_k - 2 Ic_m w_k + S_k x* h_m],  m the deeper of i and k,
+//   d tau_i / d udot_k = S_i . Ic_m S_k.
+// A force on the body of frame j, phi = [x x f; f] with x and f functions of the body's motion
+// (contact) or of x only (loads), adds -S_i . d phi / d q_k (i above k on j's path) or
+// -S_i . (d phi / d q_k - S_k x* phi) (k above i) for DOFs i, k on j's path; the contact force's
+// own derivatives by its centre, angular velocity and centre velocity come from dual numbers.
+//
+// One per thread: compute() does not allocate.
 
 #include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
 #include "engine/multibody/multibody_twin.h"
+#include "engine/multibody/spatial_algebra.h"
 #include "engine/multibody/twin_algorithms.h"
 
 namespace dhsim::engine {
 
 class InverseDynamicsDerivatives {
  public:
-  static constexpr int kDirections = 8;
-  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, kDirections, 1>>;
-
-  /// Derivatives by the DOFs in `columns` (model DOF indices; empty: every DOF), in that order.
-  explicit InverseDynamicsDerivatives(const MultibodyTwin& twin, std::vector<int> columns = {});
+  explicit InverseDynamicsDerivatives(const MultibodyTwin& twin);
 
   /// Evaluates at q, u, udot (dim numDofs, DH order) with point loads (ground axes).
   void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u, const Eigen::VectorXd& udot,
                const std::vector<TwinPointLoad>& loads = {});
 
-  const std::vector<int>& columns() const { return columns_; }
   const Eigen::VectorXd& tau() const { return tau_; }  ///< dim numDofs, N m or N
-  /// numDofs x columns().size(): d tau / d q, d tau / d u, d tau / d udot (the mass matrix's
-  /// columns).
+  /// numDofs x numDofs: d tau / d q, d tau / d u, d tau / d udot (the mass matrix).
   const Eigen::MatrixXd& tauByQ() const { return tau_q_; }
   const Eigen::MatrixXd& tauByU() const { return tau_u_; }
-  const Eigen::MatrixXd& tauByUDot() const { return tau_udot_; }
+  const Eigen::MatrixXd& massMatrix() const { return mass_; }
 
  private:
+  /// Adds the derivatives of a force phi on frame j that depends on q and u through
+  /// d phi / d q_k and d phi / d u_k (columns in the order of path_[j]).
+  void addExternalForceDerivatives(int frame, const SpatialVector& phi,
+                                   const Eigen::Matrix<double, 6, Eigen::Dynamic>& phi_by_q,
+                                   const Eigen::Matrix<double, 6, Eigen::Dynamic>* phi_by_u);
+
   const MultibodyTwin& twin_;
-  std::vector<int> columns_;
-  TwinWorkspace<Dual> workspace_;
-  std::vector<Dual> q_, u_, udot_, tau_dual_;
+  TwinWorkspace<double> positions_;
+  /// DOFs on the path from the ground to each frame, root first.
+  std::vector<std::vector<int>> path_;
+  /// DOFs below each DOF (its subtree without itself).
+  std::vector<std::vector<int>> descendants_;
+  std::vector<SpatialVector> axis_;  ///< per DOF
+  std::vector<SpatialVector> velocity_, acceleration_, momentum_, inertial_force_, external_;
+  std::vector<SpatialMatrix> inertia_, bias_;            ///< composite Ic and Bc per frame
+  std::vector<SpatialVector> axis_inertia_, axis_bias_;  ///< Ic S and Bc^T S per DOF
+  Eigen::Matrix<double, 6, Eigen::Dynamic> phi_by_q_, phi_by_u_;
   Eigen::VectorXd tau_;
-  Eigen::MatrixXd tau_q_, tau_u_, tau_udot_;
+  Eigen::MatrixXd tau_q_, tau_u_, mass_;
 };
 
 }  // namespace dhsim::engine

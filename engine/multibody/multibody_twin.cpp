@@ -123,8 +123,7 @@ std::vector<ContactLoad> MultibodyTwin::contactLoads(const Eigen::VectorXd& q,
     for (const ContactSphereInfo& s : spheres_) {
       if (s.group != group) continue;
       Eigen::Vector3d force, point;
-      twinContactForce(contact_, s.radius_m, twinStation(ws, s.frame, s.centre_F_m),
-                       ws.w_GF[s.frame], ws.v_GF[s.frame], ws.p_GF_m[s.frame], force, point);
+      twinSphereContact(*this, s, ws, force, point);
       load.force_G_N += force;
       load.moment_G_Nm += point.cross(force);
     }

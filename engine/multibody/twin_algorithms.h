@@ -1,6 +1,6 @@
 #pragma once
-// The twin's algorithms, written once for any scalar T (double, or Eigen's AutoDiffScalar with a
-// fixed-size derivative vector for exact first and second derivatives): kinematics of every
+// The twin's algorithms, written once for any scalar T (double, or the dual numbers of dual.h for
+// exact derivatives): kinematics of every
 // frame in ground axes, the smooth sphere-ground contact of Simbody's SmoothSphereHalfSpaceForce,
 // the passive joint moments, and recursive Newton-Euler inverse dynamics. No heap allocation once
 // a TwinWorkspace is sized.
@@ -33,10 +33,6 @@ using TwinMat3 = Eigen::Matrix<T, 3, 3>;
 /// The double value of a scalar (for branches: which side of a joint stop, which friction law).
 inline double scalarValue(double x) {
   return x;
-}
-template <class T>
-double scalarValue(const T& x) {
-  return scalarValue(x.value());
 }
 
 /// Per-frame quantities of one evaluation, ground axes. One per thread.
@@ -152,21 +148,22 @@ TwinVec3<T> twinStation(const TwinWorkspace<T>& ws, int f, const Eigen::Vector3d
   return ws.p_GF_m[f] + ws.R_GF[f] * station_F.template cast<T>();
 }
 
-/// Force of the ground on one contact sphere (ground axes, N) and the point it acts at
-/// (m): Simbody's SmoothSphereHalfSpaceForce against the half-space z <= 0 (Hertz force smoothed
-/// by tanh, Hunt-Crossley dissipation, smooth Stribeck friction), the point midway through the
-/// indentation below the sphere's centre.
+/// Force of the ground on one contact sphere (ground axes, N) and the point it acts at (m), from
+/// the sphere's centre, its body's angular velocity and its centre's velocity: Simbody's
+/// SmoothSphereHalfSpaceForce against the half-space z <= 0 (Hertz force smoothed by tanh,
+/// Hunt-Crossley dissipation, smooth Stribeck friction), the point midway through the indentation
+/// below the centre.
 template <class T>
 void twinContactForce(const TwinContactParameters& c, double radius_m, const TwinVec3<T>& centre_G,
-                      const TwinVec3<T>& w_GF, const TwinVec3<T>& v_GF, const TwinVec3<T>& p_GF,
-                      TwinVec3<T>& force_G_N, TwinVec3<T>& point_G_m) {
+                      const TwinVec3<T>& w_G, const TwinVec3<T>& v_centre_G, TwinVec3<T>& force_G_N,
+                      TwinVec3<T>& point_G_m) {
   using std::pow;
   using std::sqrt;
   using std::tanh;
   const T indentation = T(radius_m) - centre_G.z();
   point_G_m = centre_G;
   point_G_m.z() -= T(radius_m) - indentation * T(0.5);
-  const TwinVec3<T> v = v_GF + w_GF.cross(point_G_m - p_GF);
+  const TwinVec3<T> v = v_centre_G + w_G.cross(point_G_m - centre_G);
   const T v_normal = -v.z();  // along the normal -z, into the ground
   const double k = 0.5 * std::pow(c.stiffness_N_m2, 2.0 / 3.0);
   const T hertz = (4.0 / 3.0) * k * std::sqrt(radius_m * k) *
@@ -185,6 +182,17 @@ void twinContactForce(const TwinContactParameters& c, double radius_m, const Twi
   force_G_N.x() = -friction * v.x() / slip;
   force_G_N.y() = -friction * v.y() / slip;
   force_G_N.z() = normal;
+}
+
+/// A contact sphere's force and point at the frame kinematics of `ws`.
+template <class T>
+void twinSphereContact(const MultibodyTwin& twin, const ContactSphereInfo& s,
+                       const TwinWorkspace<T>& ws, TwinVec3<T>& force_G_N, TwinVec3<T>& point_G_m) {
+  const TwinVec3<T> centre = twinStation(ws, s.frame, s.centre_F_m);
+  const TwinVec3<T> v_centre =
+      ws.v_GF[s.frame] + ws.w_GF[s.frame].cross(centre - ws.p_GF_m[s.frame]);
+  twinContactForce(twin.contactParameters(), s.radius_m, centre, ws.w_GF[s.frame], v_centre,
+                   force_G_N, point_G_m);
 }
 
 /// Passive moment of one joint at q, qdot (DH sense, N m or N): exponential stops beyond the
@@ -235,11 +243,9 @@ void twinInverseDynamics(const MultibodyTwin& twin, const T* q, const T* u, cons
     ws.force_G_N[f] = a * T(row.mass_kg) + b.cross(mc) + w.cross(w.cross(mc));
     ws.moment_G_Nm[f] = I * b + w.cross(I * w) + mc.cross(a);
   }
-  const TwinContactParameters& contact = twin.contactParameters();
   for (const ContactSphereInfo& s : twin.contactSpheres()) {
     TwinVec3<T> force, point;
-    twinContactForce(contact, s.radius_m, twinStation(ws, s.frame, s.centre_F_m), ws.w_GF[s.frame],
-                     ws.v_GF[s.frame], ws.p_GF_m[s.frame], force, point);
+    twinSphereContact(twin, s, ws, force, point);
     twinApplyForce(ws, s.frame, force, point);
   }
   const models::AvatarModel& m = twin.model();

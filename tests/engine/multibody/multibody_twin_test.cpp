@@ -13,6 +13,7 @@
 #include <random>
 
 #include "engine/avatar_system.h"
+#include "engine/multibody/dual_inverse_dynamics_derivatives.h"
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"
 #include "tests/engine/builtin_avatars.h"
@@ -137,15 +138,21 @@ TEST_P(MultibodyTwinTest, DerivativesEqualCentralDifferencesOfSimbody) {
   const MultibodyTwin twin(*avatar);
   const int n = avatar->numDofs();
   InverseDynamicsDerivatives derivatives(twin);
+  DualInverseDynamicsDerivatives dual(twin);
   std::mt19937 rng(5);
   for (int trial = 0; trial < 100; ++trial) {
     const RandomState s = randomState(*avatar, twin, rng);
     const std::string where = "state " + std::to_string(trial);
-    derivatives.compute(s.q, s.u, s.udot, twin.externalLoadsAt(s.t_s));
+    const std::vector<TwinPointLoad> loads = twin.externalLoadsAt(s.t_s);
+    derivatives.compute(s.q, s.u, s.udot, loads);
+    dual.compute(s.q, s.u, s.udot, loads);
     SimTK::State state = simbodyState(*avatar, s);
     const Eigen::VectorXd tau_simbody = avatar->inverseDynamics(state, s.udot);
-    test::expectEntriesMatch(derivatives.tau(), tau_simbody, 0.0,
-                             1e-10 * tau_simbody.cwiseAbs().maxCoeff(), where + ": tau");
+    const double tau_scale = tau_simbody.cwiseAbs().maxCoeff();
+    test::expectEntriesMatch(derivatives.tau(), tau_simbody, 0.0, 1e-10 * tau_scale,
+                             where + ": tau (analytic)");
+    test::expectEntriesMatch(dual.tau(), tau_simbody, 0.0, 1e-10 * tau_scale,
+                             where + ": tau (dual numbers)");
 
     // Central differences of Simbody's inverse dynamics, column by column.
     const double h = 1e-6;
@@ -172,25 +179,33 @@ TEST_P(MultibodyTwinTest, DerivativesEqualCentralDifferencesOfSimbody) {
           (2 * h);
     }
     // Roundoff of a difference of torques of size |tau| over 2h, and the step's truncation.
-    const double absolute = 1e-7 * std::max(1.0, tau_simbody.cwiseAbs().maxCoeff());
+    const double absolute = 1e-7 * std::max(1.0, tau_scale);
     test::expectEntriesMatch(derivatives.tauByQ(), by_q, 1e-5, absolute, where + ": d tau / d q");
     test::expectEntriesMatch(derivatives.tauByU(), by_u, 1e-5, absolute, where + ": d tau / d u");
-    test::expectEntriesMatch(derivatives.tauByUDot(), by_udot, 1e-5, absolute,
+    test::expectEntriesMatch(derivatives.massMatrix(), by_udot, 1e-5, absolute,
                              where + ": d tau / d udot");
-    test::expectEntriesMatch(derivatives.tauByUDot(), avatar->massMatrix(state), 0.0, 1e-10,
+    test::expectEntriesMatch(derivatives.massMatrix(), avatar->massMatrix(state), 0.0, 1e-10,
                              where + ": the mass matrix");
+    // The two exact methods agree to roundoff.
+    const double exact = 1e-9 * std::max(1.0, tau_scale);
+    test::expectEntriesMatch(dual.tauByQ(), derivatives.tauByQ(), 1e-9, exact,
+                             where + ": d tau / d q, dual numbers vs analytic");
+    test::expectEntriesMatch(dual.tauByU(), derivatives.tauByU(), 1e-9, exact,
+                             where + ": d tau / d u, dual numbers vs analytic");
+    test::expectEntriesMatch(dual.tauByUDot(), derivatives.massMatrix(), 1e-9, exact,
+                             where + ": M, dual numbers vs analytic");
     if (::testing::Test::HasFailure()) return;
   }
 }
 
-TEST(InverseDynamicsDerivatives, ColumnsAreTheNamedDofs) {
+TEST(DualInverseDynamicsDerivatives, ColumnsAreTheNamedDofs) {
   const auto avatar = fullSystem(false);
   const MultibodyTwin twin(*avatar);
   std::mt19937 rng(2);
   const RandomState s = randomState(*avatar, twin, rng);
   const std::vector<int> some = {avatar->model().dofIndex("knee_flexion_r"),
                                  avatar->model().dofIndex("pelvis_tz"), 0};
-  InverseDynamicsDerivatives all(twin), subset(twin, some);
+  DualInverseDynamicsDerivatives all(twin), subset(twin, some);
   all.compute(s.q, s.u, s.udot);
   subset.compute(s.q, s.u, s.udot);
   for (size_t c = 0; c < some.size(); ++c) {
@@ -198,7 +213,7 @@ TEST(InverseDynamicsDerivatives, ColumnsAreTheNamedDofs) {
     EXPECT_EQ(subset.tauByU().col(c), all.tauByU().col(some[c]));
     EXPECT_EQ(subset.tauByUDot().col(c), all.tauByUDot().col(some[c]));
   }
-  EXPECT_THROW(InverseDynamicsDerivatives(twin, {avatar->numDofs()}), std::invalid_argument);
+  EXPECT_THROW(DualInverseDynamicsDerivatives(twin, {avatar->numDofs()}), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinAvatars, MultibodyTwinTest, ::testing::Values(false, true),
