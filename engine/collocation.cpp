@@ -13,6 +13,9 @@
 #include <thread>
 
 #include "engine/human_performance_measures.h"
+#include "engine/multibody/inverse_dynamics_derivatives.h"
+#include "engine/multibody/multibody_twin.h"
+#include "engine/multibody/twin_algorithms.h"
 #include "engine/transcription.h"
 #include "models/joint_strength.h"
 
@@ -26,10 +29,14 @@ int kindOf(PointQuantity q) {
   return q == PointQuantity::Q ? kQ : (q == PointQuantity::U ? kU : kUDot);
 }
 
-/// One worker's evaluation data: its own Simbody state (actuators off) and scratch.
+/// One worker's evaluation data: its own Simbody state (actuators off), twin workspace and
+/// derivatives, and scratch.
 struct Workspace {
   SimTK::State state;
-  Eigen::VectorXd q_full, u_full, udot_full;
+  std::unique_ptr<TwinWorkspace<double>> twin;
+  std::unique_ptr<InverseDynamicsDerivatives> derivatives;
+  std::vector<TwinPointLoad> loads;
+  Eigen::VectorXd q_full, u_full, udot_full, tau_full;
   std::vector<double> base, plus, minus, d_dT;
   Eigen::MatrixXd block_q, block_u, mass;
   /// One point's Hessian block: (q, u) x (q, u) symmetric, udot x q, and per DOF (tau, u) and
@@ -45,7 +52,7 @@ struct Workspace {
 class CollocationNlp : public NlpProblem {
  public:
   CollocationNlp(const AvatarSystem& avatar, OcpProblem problem, const CollocationOptions& options)
-      : avatar_(avatar), p_(std::move(problem)), options_(options) {
+      : avatar_(avatar), twin_(avatar), p_(std::move(problem)), options_(options) {
     const models::AvatarModel& model = avatar.model();
     if (!(p_.duration_s > 0.0) || !std::isfinite(p_.duration_s)) {
       throw std::invalid_argument("OcpProblem.duration_s = " + std::to_string(p_.duration_s) +
@@ -153,9 +160,14 @@ class CollocationNlp : public NlpProblem {
     for (Workspace& w : workspaces_) {
       w.state = avatar.makeState();
       avatar.setActuatorsEnabled(w.state, false);
+      w.twin = std::make_unique<TwinWorkspace<double>>(twin_);
+      if (options_.dynamics_jacobian == DynamicsJacobian::Exact)
+        w.derivatives = std::make_unique<InverseDynamicsDerivatives>(twin_);
+      twin_.externalLoadsAt(0.0, w.loads);
       w.q_full = held_;
       w.u_full.setZero(model.numDofs());
       w.udot_full.setZero(model.numDofs());
+      w.tau_full.setZero(model.numDofs());
       w.base.resize(nf_);
       w.plus.resize(nf_);
       w.minus.resize(nf_);
@@ -1185,10 +1197,12 @@ class CollocationNlp : public NlpProblem {
     avatar_.setU(w.state, w.u_full);
   }
 
-  /// ID(q, u, udot) - tau at point p (loaded in w), free DOFs.
+  /// ID(q, u, udot) - tau at point p (loaded in w, at the state's time), free DOFs.
   void residual(Workspace& w, const double* x, int p, double* out) const {
-    const Eigen::VectorXd tau = avatar_.inverseDynamics(w.state, w.udot_full);
-    for (int i = 0; i < nf_; ++i) out[i] = tau[free_[i]] - x[var(p, kTau, i)];
+    twin_.externalLoadsAt(w.state.getTime(), w.loads);
+    twinInverseDynamics(twin_, w.q_full.data(), w.u_full.data(), w.udot_full.data(), w.loads,
+                        *w.twin, w.tau_full.data());
+    for (int i = 0; i < nf_; ++i) out[i] = w.tau_full[free_[i]] - x[var(p, kTau, i)];
   }
 
   void cacheResidual(const double* x, const double* g) {
@@ -1201,18 +1215,32 @@ class CollocationNlp : public NlpProblem {
            std::memcmp(cached_x_.data(), x, cached_x_.size() * sizeof(double)) == 0;
   }
 
-  /// The dynamics rows' Jacobian values of point p: finite differences on q (after a change of q)
-  /// and u (Velocity stage only), the mass matrix for udot, -1 for tau, the duration's column by
-  /// a difference in time.
+  /// The dynamics rows' Jacobian values of point p: the twin's exact derivatives (or finite
+  /// differences) in q and u, the mass matrix for udot, -1 for tau, the duration's column by a
+  /// difference in time.
   void dynamicsBlock(Workspace& w, const double* x, int p, double T, bool cached,
                      double* out) const {
     loadPoint(w, x, p, T);
+    if (w.derivatives) {
+      twin_.externalLoadsAt(w.state.getTime(), w.loads);
+      w.derivatives->compute(w.q_full, w.u_full, w.udot_full, w.loads);
+      for (int r = 0; r < nf_; ++r) {
+        for (int c = 0; c < nf_; ++c) {
+          w.block_q(r, c) = w.derivatives->tauByQ()(free_[r], free_[c]);
+          w.block_u(r, c) = w.derivatives->tauByU()(free_[r], free_[c]);
+        }
+      }
+      w.mass = w.derivatives->massMatrix();
+      timeColumn(w, x, p, T);
+      writeDynamicsBlock(w, out);
+      return;
+    }
     if (cached) {
       std::copy_n(cached_residual_.begin() + static_cast<size_t>(p) * nf_, nf_, w.base.begin());
     } else {
       residual(w, x, p, w.base.data());
     }
-    const bool central = options_.central_differences;
+    const bool central = options_.dynamics_jacobian == DynamicsJacobian::CentralDifferences;
     // d residual / d values[free DOF c] into block's column c; `load` puts values into the state.
     auto differentiate = [&](Eigen::VectorXd& values, Eigen::MatrixXd& block, auto&& load) {
       for (int c = 0; c < nf_; ++c) {
@@ -1234,18 +1262,28 @@ class CollocationNlp : public NlpProblem {
       }
       load();
     };
-    differentiate(w.q_full, w.block_q, [&] { avatar_.setQ(w.state, w.q_full); });
-    differentiate(w.u_full, w.block_u, [&] { avatar_.setU(w.state, w.u_full); });
+    differentiate(w.q_full, w.block_q, [] {});
+    differentiate(w.u_full, w.block_u, [] {});
     w.mass = avatar_.massMatrix(w.state);
-    if (dynamics_time_column_) {
-      const double t0 = fraction_[p] * T, step = 1e-6 * (1.0 + T);
-      w.state.setTime(t0 + step * fraction_[p]);
-      residual(w, x, p, w.plus.data());
-      w.state.setTime(t0 - step * fraction_[p]);
-      residual(w, x, p, w.minus.data());
-      w.state.setTime(t0);
-      for (int r = 0; r < nf_; ++r) w.d_dT[r] = (w.plus[r] - w.minus[r]) / (2.0 * step);
-    }
+    timeColumn(w, x, p, T);
+    writeDynamicsBlock(w, out);
+  }
+
+  /// d residual / d T at point p (its time is fraction_[p] T) by central differences, when
+  /// time-dependent loads make it nonzero.
+  void timeColumn(Workspace& w, const double* x, int p, double T) const {
+    if (!dynamics_time_column_) return;
+    const double t0 = fraction_[p] * T, step = 1e-6 * (1.0 + T);
+    w.state.setTime(t0 + step * fraction_[p]);
+    residual(w, x, p, w.plus.data());
+    w.state.setTime(t0 - step * fraction_[p]);
+    residual(w, x, p, w.minus.data());
+    w.state.setTime(t0);
+    for (int r = 0; r < nf_; ++r) w.d_dT[r] = (w.plus[r] - w.minus[r]) / (2.0 * step);
+  }
+
+  /// The dynamics block of w in the Jacobian's order for its point.
+  void writeDynamicsBlock(const Workspace& w, double* out) const {
     for (int r = 0; r < nf_; ++r) {
       for (int c : related_[r]) *out++ = w.block_q(r, c);
       for (int c : related_[r]) *out++ = w.block_u(r, c);
@@ -1256,6 +1294,7 @@ class CollocationNlp : public NlpProblem {
   }
 
   const AvatarSystem& avatar_;
+  const MultibodyTwin twin_;
   const OcpProblem p_;
   const CollocationOptions options_;
   std::unique_ptr<Transcription> transcription_;

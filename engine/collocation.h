@@ -1,12 +1,13 @@
 #pragma once
 // Direct collocation of an OcpProblem, solved with Ipopt. Dynamics in implicit form: at every
-// collocation point the defect is Simbody's inverse-dynamics residual M(q) udot + C(q, u) - G -
-// tau_applied - tau, with udot among the variables; kinematic defects come from the transcription.
-// Jacobian: dynamics blocks by finite differences on q and u, the udot block from the mass matrix,
-// the tau block analytic; the kinematic rows are constant. Inverse dynamics runs at each
-// collocation point's time with the joint actuators switched off, so loads set with
-// AvatarSystem::setExternalLoads act as they do in forward simulation and a controller left on the
-// avatar does not count: tau is the whole joint torque.
+// collocation point the defect is the inverse-dynamics residual M(q) udot + C(q, u) - G -
+// tau_applied - tau, with udot among the variables, evaluated by the avatar's differentiable twin
+// (engine/multibody: equal to Simbody's inverse dynamics, tested); kinematic defects come from the
+// transcription. Jacobian: the twin's exact d tau / d q, d tau / d u and M(q) (or finite
+// differences of the inverse dynamics), the tau block analytic; the kinematic rows are constant.
+// Inverse dynamics runs at each collocation point's time without the joint actuators, so loads set
+// with AvatarSystem::setExternalLoads (before the NLP is made) act as they do in forward
+// simulation and a controller left on the avatar does not count: tau is the whole joint torque.
 
 #include <memory>
 
@@ -16,9 +17,16 @@
 
 namespace dhsim::engine {
 
+/// How the dynamics rows' Jacobian blocks are computed.
+enum class DynamicsJacobian {
+  Exact,               ///< the differentiable twin's analytic derivatives
+  ForwardDifferences,  ///< forward differences of inverse dynamics (step 1e-7 (1 + |v|))
+  CentralDifferences,  ///< central differences (step 1e-5 (1 + |v|))
+};
+
 struct CollocationOptions {
   IpoptOptions ipopt;
-  bool central_differences = false;  ///< forward differences otherwise
+  DynamicsJacobian dynamics_jacobian = DynamicsJacobian::Exact;
   /// Give Ipopt the Hessian of the Lagrangian (second differences of the inverse dynamics, exact
   /// goals and kinematics) instead of its limited-memory approximation. Fixed duration only (with
   /// a free final time the approximation is used).

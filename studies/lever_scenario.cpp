@@ -298,7 +298,8 @@ engine::CollocationOptions leverSolverOptions(const LeverScenario& sc) {
   options.ipopt.max_wall_s = sc.max_wall_s;
   options.ipopt.extra = sc.ipopt_options;
   options.threads = sc.threads;
-  options.central_differences = sc.central_differences;
+  options.dynamics_jacobian = sc.central_differences ? engine::DynamicsJacobian::CentralDifferences
+                                                     : engine::DynamicsJacobian::Exact;
   options.exact_hessian = sc.exact_hessian;
   return options;
 }

@@ -24,7 +24,8 @@
 //          torque_rate_weight: 0}    # x integral of sum (dtau/dt / strength)^2 dt
 //   solver: {max_iterations: 1000, tolerance: 1e-6, constraint_tolerance: 1e-6, max_wall_s: 0,
 //            threads: 1,                       # collocation worker threads; 0: one per core
-//            central_differences: false,       # Jacobian blocks by central differences
+//            central_differences: false,       # true: dynamics Jacobian by central differences
+//                                              # instead of the exact derivatives
 //            hessian: limited-memory,          # or exact (engine/collocation.h)
 //            ipopt: {mu_strategy: adaptive}}   # further Ipopt options by name
 //

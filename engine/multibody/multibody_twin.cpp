@@ -46,6 +46,8 @@ MultibodyTwin::MultibodyTwin(const AvatarSystem& avatar)
     lump(m.segments()[s].frame, item.mass_kg, item.com_m, item.inertia_kg_m2);
   }
 
+  for (const ExternalLoad& load : external_loads_)
+    external_load_points_.push_back(m.findPoint(load.point));
   const ContactOptions& c = avatar.options().contact;
   contact_.stiffness_N_m2 = c.stiffness_N_m2;
   contact_.dissipation_s_m = c.dissipation_s_m;
@@ -61,14 +63,18 @@ MultibodyTwin::MultibodyTwin(const AvatarSystem& avatar)
 
 std::vector<TwinPointLoad> MultibodyTwin::externalLoadsAt(double t_s) const {
   std::vector<TwinPointLoad> out;
-  for (const ExternalLoad& load : external_loads_) {
-    TwinPointLoad p;
-    p.point = model_->findPoint(load.point);
-    if (load.force_G_N) p.force_G_N = load.force_G_N(t_s);
-    if (load.moment_G_Nm) p.moment_G_Nm = load.moment_G_Nm(t_s);
-    out.push_back(p);
-  }
+  externalLoadsAt(t_s, out);
   return out;
+}
+
+void MultibodyTwin::externalLoadsAt(double t_s, std::vector<TwinPointLoad>& loads) const {
+  loads.resize(external_loads_.size());
+  for (size_t i = 0; i < external_loads_.size(); ++i) {
+    const ExternalLoad& load = external_loads_[i];
+    loads[i].point = external_load_points_[i];
+    loads[i].force_G_N = load.force_G_N ? load.force_G_N(t_s) : Eigen::Vector3d::Zero();
+    loads[i].moment_G_Nm = load.moment_G_Nm ? load.moment_G_Nm(t_s) : Eigen::Vector3d::Zero();
+  }
 }
 
 Eigen::Vector3d MultibodyTwin::pointPosition(const Eigen::VectorXd& q, int point) const {

@@ -71,6 +71,8 @@ class MultibodyTwin {
   double gravity_m_s2() const { return gravity_; }
   /// The AvatarSystem's external loads (setExternalLoads) evaluated at time t_s.
   std::vector<TwinPointLoad> externalLoadsAt(double t_s) const;
+  /// The same into `loads` (no allocation once it has held them).
+  void externalLoadsAt(double t_s, std::vector<TwinPointLoad>& loads) const;
   bool hasExternalLoads() const { return !external_loads_.empty(); }
 
   // -- double-precision queries (allocating; the hot paths use twin_algorithms.h) ---------------
@@ -96,6 +98,7 @@ class MultibodyTwin {
   TwinContactParameters contact_;
   double gravity_ = 0.0;
   std::vector<ExternalLoad> external_loads_;
+  std::vector<int> external_load_points_;
 };
 
 }  // namespace dhsim::engine

@@ -36,10 +36,9 @@ CollocationOptions longHistory() {
   return o;
 }
 
-CollocationOptions centralDifferences() {
-  CollocationOptions o;
-  o.central_differences = true;
-  return o;
+/// The default options: the dynamics Jacobian from the twin's exact derivatives.
+CollocationOptions exactDerivatives() {
+  return CollocationOptions{};
 }
 
 /// Random variables in [-1, 1] with the duration (last variable, free final time) set to T.
@@ -59,7 +58,7 @@ TEST(CollocationProblem, DynamicsBlocksHaveTheTreeSparsityAndThreadsChangeNothin
                  "elbow_flexion_r", "shoulder_flexion_l", "hip_flexion_r"};
   p.intervals = 2;
   p.transcription = "trapezoidal";
-  auto nlp = makeCollocationNlp(avatar, p, centralDifferences());
+  auto nlp = makeCollocationNlp(avatar, p, exactDerivatives());
   expectJacobianMatches(*nlp, "avatar dynamics");
   // The spine carries both arms but not the leg (which hangs from the pelvis); the arms and the leg
   // do not couple with one another. Related pairs (row, column): spine rows 5 each, right-arm rows
@@ -70,7 +69,7 @@ TEST(CollocationProblem, DynamicsBlocksHaveTheTreeSparsityAndThreadsChangeNothin
   for (int r : rows) dynamics_entries += r < 6 ? 1 : 0;
   EXPECT_EQ(dynamics_entries, 22 * 3 + 6);
 
-  CollocationOptions threaded = centralDifferences();
+  CollocationOptions threaded = exactDerivatives();
   threaded.threads = 2;
   auto parallel = makeCollocationNlp(avatar, p, threaded);
   const Eigen::VectorXd x = randomVariables(*nlp, 11);
@@ -137,7 +136,7 @@ TEST(CollocationProblem, FreeFinalTimeBalancesTimeAgainstEffort) {
   p.initial_q = {{"joint", 0.0}};
   p.final_q = {{"joint", 1.0}};
   p.initial_u = p.final_u = {{"joint", 0.0}};
-  auto nlp = makeCollocationNlp(slider, p, centralDifferences());
+  auto nlp = makeCollocationNlp(slider, p, exactDerivatives());
   const Eigen::VectorXd x = randomVariables(*nlp, 5, 1.3);
   expectJacobianMatches(*nlp, "free final time", x);
   expectGradientMatches(*nlp, x, "free final time");
@@ -156,7 +155,7 @@ TEST(CollocationProblem, FreeFinalTimeBalancesTimeAgainstEffort) {
   AvatarSystem loaded(unitMassSlider(), Conversion::PerDof, noGravity());
   loaded.setExternalLoads(
       {{"mass", [](double t) { return Eigen::Vector3d(0, 0, std::sin(3.0 * t)); }, {}}});
-  auto with_load = makeCollocationNlp(loaded, p, centralDifferences());
+  auto with_load = makeCollocationNlp(loaded, p, exactDerivatives());
   expectJacobianMatches(*with_load, "free final time, time-varying load",
                         randomVariables(*with_load, 6, 1.7));
 }
@@ -195,7 +194,7 @@ TEST(CollocationProblem, PeriodicityWithMirroringAndAverageSpeedHold) {
   p.periodicity = {{"shoulder", "elbow", -1.0}, {"elbow", "shoulder", -1.0}};
   p.average_speeds = {{"shoulder", 0.4}};
   p.initial_q = {{"shoulder", -0.2}};
-  auto nlp = makeCollocationNlp(arm, p, centralDifferences());
+  auto nlp = makeCollocationNlp(arm, p, exactDerivatives());
   expectJacobianMatches(*nlp, "periodicity and speed");
   const OcpSolution s = solveCollocation(arm, p, longHistory());
   ASSERT_TRUE(s.success) << s.message;
@@ -224,7 +223,7 @@ TEST(CollocationProblem, PointBoundsKeepAPointInsideABox) {
   p.point_bounds = {{"tip", Eigen::Vector3d(-inf, -inf, -inf), Eigen::Vector3d(0.66, inf, inf)}};
   OcpProblem small = p;
   small.intervals = 2;
-  expectJacobianMatches(*makeCollocationNlp(arm, small, centralDifferences()), "point bounds");
+  expectJacobianMatches(*makeCollocationNlp(arm, small, exactDerivatives()), "point bounds");
   const OcpSolution free_swing = [&] {
     OcpProblem unbounded = p;
     unbounded.point_bounds.clear();
@@ -332,7 +331,6 @@ TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
   p.strength_limits = true;
   CollocationOptions exact;
   exact.exact_hessian = true;
-  exact.central_differences = true;
   auto nlp = makeCollocationNlp(avatar, p, exact);
   ASSERT_TRUE(nlp->hasHessian());
   // A posture inside the joint limits, moderate speeds, accelerations and torques.

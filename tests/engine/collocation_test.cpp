@@ -124,7 +124,6 @@ OcpSolution swingUp(const AvatarSystem& pendulum, const std::string& transcripti
   CollocationOptions o;
   o.ipopt.tolerance = 1e-10;
   o.ipopt.constraint_tolerance = 1e-10;
-  o.central_differences = true;
   o.exact_hessian = exact_hessian;
   return solveCollocation(pendulum, p, o);
 }
@@ -186,10 +185,13 @@ TEST(Collocation, JacobianMatchesFiniteDifferences) {
   p.intervals = 4;
   for (const std::string scheme : {"trapezoidal", "hermite-simpson"}) {
     p.transcription = scheme;
-    CollocationOptions o;
-    o.central_differences = true;
-    auto nlp = makeCollocationNlp(pendulum, p, o);
-    expectJacobianMatches(*nlp, scheme);
+    for (DynamicsJacobian method : {DynamicsJacobian::Exact, DynamicsJacobian::ForwardDifferences,
+                                    DynamicsJacobian::CentralDifferences}) {
+      CollocationOptions o;
+      o.dynamics_jacobian = method;
+      auto nlp = makeCollocationNlp(pendulum, p, o);
+      expectJacobianMatches(*nlp, scheme);
+    }
   }
 }
 
@@ -288,13 +290,12 @@ TEST(Collocation, TipFollowsAStraightPathWithinTolerance) {
     return Eigen::Vector3d(a + (3 * t * t - 2 * t * t * t) * (b - a));
   };
   p.point_targets = {{"tip", path, true, 0.0, tolerance}};
-  CollocationOptions central;
-  central.central_differences = true;
+  const CollocationOptions exact;
   OcpProblem with_point = p;
   with_point.intervals = 3;
   with_point.point_targets.push_back(
       {"tip", [](double) { return Eigen::Vector3d(0.5, 0.5, 0.0); }, false, 0.5, 0.0});
-  expectJacobianMatches(*makeCollocationNlp(arm, with_point, central), "point targets");
+  expectJacobianMatches(*makeCollocationNlp(arm, with_point, exact), "point targets");
 
   const OcpSolution s = solveCollocation(arm, p);
   ASSERT_TRUE(s.success) << s.message;
@@ -330,11 +331,10 @@ TEST(Collocation, StrengthLimitsBoundTheTorquesAndMakeTooFastMovesInfeasible) {
   p.initial_u = p.final_u = {{"elbow_flexion_r", 0.0}};
   p.strength_limits = true;
   {
-    CollocationOptions central;
-    central.central_differences = true;
     OcpProblem small = p;
     small.intervals = 2;
-    expectJacobianMatches(*makeCollocationNlp(avatar, small, central), "strength rows");
+    expectJacobianMatches(*makeCollocationNlp(avatar, small, CollocationOptions{}),
+                          "strength rows");
   }
   const int dof = avatar.model().dofIndex("elbow_flexion_r");
   p.duration_s = 0.3;
