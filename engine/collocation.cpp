@@ -37,6 +37,7 @@ struct Workspace {
   std::unique_ptr<InverseDynamicsDerivatives> derivatives;
   std::vector<TwinPointLoad> loads;
   Eigen::VectorXd q_full, u_full, udot_full, tau_full;
+  double t_s = 0.0;  ///< the loaded point's time
   std::vector<double> base, plus, minus, d_dT;
   Eigen::MatrixXd block_q, block_u, mass;
   /// One point's Hessian block: (q, u) x (q, u) symmetric, udot x q, and per DOF (tau, u) and
@@ -391,7 +392,7 @@ class CollocationNlp : public NlpProblem {
   void constraints(const double* x, double* g) override {
     const double T = duration(x);
     forEachPoint([&](int p, Workspace& w) {
-      loadPoint(w, x, p, T);
+      loadVariables(w, x, p, T);
       residual(w, x, p, g + p * nf_);
     });
     cacheResidual(x, g);
@@ -613,7 +614,7 @@ class CollocationNlp : public NlpProblem {
     double worst = 0.0;
     Workspace& w = workspaces_[0];
     for (int p = 0; p < points_; ++p) {
-      loadPoint(w, x.data(), p, duration(x.data()));
+      loadVariables(w, x.data(), p, duration(x.data()));
       residual(w, x.data(), p, r.data());
       for (int i = 0; i < nf_; ++i) {
         if (std::abs(r[i]) > worst) {
@@ -713,9 +714,9 @@ class CollocationNlp : public NlpProblem {
     return out;
   }
 
-  /// Second forward differences of phi = lambda^T ID over (q, u) pairs (step 1e-5 (1 + |v|): the
-  /// truncation error O(h) and the rounding error O(eps / h^2) balance), each q configuration
-  /// realized once for all its u perturbations.
+  /// Second forward differences of phi = lambda^T ID (the twin's) over (q, u) pairs (step
+  /// 1e-5 (1 + |v|): the truncation error O(h) and the rounding error O(eps / h^2) balance); the
+  /// Simbody state follows q for the mass matrix.
   void dynamicsCurvature(Workspace& w, const double* x, int p, double T, const double* lambda) {
     if (std::all_of(lambda, lambda + nf_, [](double l) { return l == 0.0; })) return;
     loadPoint(w, x, p, T);
@@ -726,7 +727,6 @@ class CollocationNlp : public NlpProblem {
       h[a] = 1e-5 * (1.0 + std::abs(value));
     }
     auto setQ = [&] { avatar_.setQ(w.state, w.q_full); };
-    auto setU = [&] { avatar_.setU(w.state, w.u_full); };
     const double phi0 = weightedResidual(w, x, p, lambda);
     const Eigen::VectorXd m0 = massTimes(w, lambda);
     std::vector<double> phi1(n2);  // phi(x + h_a e_a)
@@ -736,22 +736,18 @@ class CollocationNlp : public NlpProblem {
       double& uj = w.u_full[free_[j]];
       const double uj0 = uj;
       uj = uj0 + h[nf_ + j];
-      setU();
       phi1[nf_ + j] = weightedResidual(w, x, p, lambda);
       for (int k = 0; k < j; ++k) {
         double& uk = w.u_full[free_[k]];
         const double uk0 = uk;
         uk = uk0 + h[nf_ + k];
-        setU();
         phi2(nf_ + j, nf_ + k) = weightedResidual(w, x, p, lambda);
         uk = uk0;
       }
       uj = uj0 + 2.0 * h[nf_ + j];
-      setU();
       phi2(nf_ + j, nf_ + j) = weightedResidual(w, x, p, lambda);
       uj = uj0;
     }
-    setU();
     // q perturbations, with the u perturbations at each.
     for (int i = 0; i < nf_; ++i) {
       double& qi = w.q_full[free_[i]];
@@ -765,11 +761,9 @@ class CollocationNlp : public NlpProblem {
         double& uj = w.u_full[free_[j]];
         const double uj0 = uj;
         uj = uj0 + h[nf_ + j];
-        setU();
         phi2(nf_ + j, i) = weightedResidual(w, x, p, lambda);
         uj = uj0;
       }
-      setU();
       for (int k = 0; k < i; ++k) {
         double& qk = w.q_full[free_[k]];
         const double qk0 = qk;
@@ -1186,20 +1180,27 @@ class CollocationNlp : public NlpProblem {
     }
   }
 
-  void loadPoint(Workspace& w, const double* x, int p, double T) const {
+  /// Point p's q, u, udot (held DOFs at their values) and time into w, for the twin.
+  void loadVariables(Workspace& w, const double* x, int p, double T) const {
     for (int i = 0; i < nf_; ++i) {
       w.q_full[free_[i]] = x[var(p, kQ, i)];
       w.u_full[free_[i]] = x[var(p, kU, i)];
       w.udot_full[free_[i]] = x[var(p, kUDot, i)];
     }
-    w.state.setTime(fraction_[p] * T);
+    w.t_s = fraction_[p] * T;
+  }
+
+  /// loadVariables, and the Simbody state realized there (for kinematics and the mass matrix).
+  void loadPoint(Workspace& w, const double* x, int p, double T) const {
+    loadVariables(w, x, p, T);
+    w.state.setTime(w.t_s);
     avatar_.setQ(w.state, w.q_full);
     avatar_.setU(w.state, w.u_full);
   }
 
-  /// ID(q, u, udot) - tau at point p (loaded in w, at the state's time), free DOFs.
+  /// ID(q, u, udot) - tau at point p (loaded in w, at w.t_s), free DOFs.
   void residual(Workspace& w, const double* x, int p, double* out) const {
-    twin_.externalLoadsAt(w.state.getTime(), w.loads);
+    twin_.externalLoadsAt(w.t_s, w.loads);
     twinInverseDynamics(twin_, w.q_full.data(), w.u_full.data(), w.udot_full.data(), w.loads,
                         *w.twin, w.tau_full.data());
     for (int i = 0; i < nf_; ++i) out[i] = w.tau_full[free_[i]] - x[var(p, kTau, i)];
@@ -1220,9 +1221,9 @@ class CollocationNlp : public NlpProblem {
   /// difference in time.
   void dynamicsBlock(Workspace& w, const double* x, int p, double T, bool cached,
                      double* out) const {
-    loadPoint(w, x, p, T);
     if (w.derivatives) {
-      twin_.externalLoadsAt(w.state.getTime(), w.loads);
+      loadVariables(w, x, p, T);
+      twin_.externalLoadsAt(w.t_s, w.loads);
       w.derivatives->compute(w.q_full, w.u_full, w.udot_full, w.loads);
       for (int r = 0; r < nf_; ++r) {
         for (int c = 0; c < nf_; ++c) {
@@ -1235,6 +1236,7 @@ class CollocationNlp : public NlpProblem {
       writeDynamicsBlock(w, out);
       return;
     }
+    loadPoint(w, x, p, T);
     if (cached) {
       std::copy_n(cached_residual_.begin() + static_cast<size_t>(p) * nf_, nf_, w.base.begin());
     } else {
@@ -1274,11 +1276,11 @@ class CollocationNlp : public NlpProblem {
   void timeColumn(Workspace& w, const double* x, int p, double T) const {
     if (!dynamics_time_column_) return;
     const double t0 = fraction_[p] * T, step = 1e-6 * (1.0 + T);
-    w.state.setTime(t0 + step * fraction_[p]);
+    w.t_s = t0 + step * fraction_[p];
     residual(w, x, p, w.plus.data());
-    w.state.setTime(t0 - step * fraction_[p]);
+    w.t_s = t0 - step * fraction_[p];
     residual(w, x, p, w.minus.data());
-    w.state.setTime(t0);
+    w.t_s = t0;
     for (int r = 0; r < nf_; ++r) w.d_dT[r] = (w.plus[r] - w.minus[r]) / (2.0 * step);
   }
 
