@@ -67,6 +67,12 @@ class CollocationNlp : public NlpProblem {
                                   std::to_string(p_.duration_s) + ") <= max_duration_s (" +
                                   std::to_string(p_.max_duration_s) + ")");
     }
+    if (free_time_ && options_.exact_hessian) {
+      throw std::invalid_argument(
+          "CollocationOptions.exact_hessian: the exact Hessian is not available with a free final "
+          "time (OcpProblem.max_duration_s = " +
+          std::to_string(p_.max_duration_s) + "); use the limited-memory approximation");
+    }
     if (p_.intervals < 1) throw std::invalid_argument("OcpProblem.intervals must be at least 1");
     if (p_.free_dofs.empty()) throw std::invalid_argument("OcpProblem.free_dofs is empty");
     transcription_ = makeTranscription(p_.transcription);
@@ -534,7 +540,7 @@ class CollocationNlp : public NlpProblem {
     }
   }
 
-  bool hasHessian() const override { return options_.exact_hessian && !free_time_; }
+  bool hasHessian() const override { return options_.exact_hessian; }
 
   /// Per collocation point: the (q, u) lower triangle, udot x q, (tau_i, u_i) and (tau_i, tau_i);
   /// then (tau at p + 1, tau at p) of the same DOF when the torque rate is a goal.

@@ -172,6 +172,7 @@ class TnlpAdapter : public Ipopt::TNLP {
   }
 
   bool usesProblemHessian() const { return exact_hessian_; }
+  bool wallTimeExceeded() const { return wall_time_exceeded_; }
 
   bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
                              Ipopt::Number inf_pr, Ipopt::Number, Ipopt::Number, Ipopt::Number,
@@ -179,6 +180,12 @@ class TnlpAdapter : public Ipopt::TNLP {
                              const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.iterations = iter;
     if (!result_.callback_error.empty()) return false;
+    if (options_.max_wall_s > 0.0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
+            options_.max_wall_s) {
+      wall_time_exceeded_ = true;
+      return false;
+    }
     return !options_.progress || options_.progress(iter, obj_value, inf_pr);
   }
 
@@ -239,6 +246,8 @@ class TnlpAdapter : public Ipopt::TNLP {
   IpoptResult& result_;
   int n_ = 0, m_ = 0;
   bool exact_hessian_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  bool wall_time_exceeded_ = false;
   std::vector<int> rows_, cols_, hess_rows_, hess_cols_;
   Eigen::VectorXd xl_, xu_, gl_, gu_;
 };
@@ -275,7 +284,6 @@ IpoptResult solveWithIpopt(NlpProblem& problem, const IpoptOptions& o) {
   set("max_iter", std::to_string(o.max_iterations));
   app->Options()->SetNumericValue("tol", o.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", o.constraint_tolerance);
-  if (o.max_wall_s > 0.0) app->Options()->SetNumericValue("max_cpu_time", o.max_wall_s);
   if (adapter->usesProblemHessian()) {
     set("hessian_approximation", "exact");
   } else {
@@ -286,7 +294,9 @@ IpoptResult solveWithIpopt(NlpProblem& problem, const IpoptOptions& o) {
   for (const auto& [name, value] : o.extra) set(name, value);
 
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-  result.status = statusName(status);
+  // Ipopt 3.11 limits CPU time only (which counts every worker thread); the wall clock is checked
+  // at each iteration instead.
+  result.status = adapter->wallTimeExceeded() ? "Maximum_WallTime_Exceeded" : statusName(status);
   result.success =
       (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level) &&
       result.callback_error.empty();

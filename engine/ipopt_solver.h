@@ -17,8 +17,10 @@ struct IpoptOptions {
   int max_iterations = 3000;
   double tolerance = 1e-8;             ///< Ipopt tol
   double constraint_tolerance = 1e-8;  ///< Ipopt constr_viol_tol
-  double max_wall_s = 0.0;             ///< 0: no limit
-  int print_level = 0;                 ///< Ipopt's own output (0: silent)
+  /// Wall-clock limit of the solve, checked at every iteration (status
+  /// "Maximum_WallTime_Exceeded"); 0: none.
+  double max_wall_s = 0.0;
+  int print_level = 0;  ///< Ipopt's own output (0: silent)
   /// Approximate the Hessian by limited-memory quasi-Newton updates even when the problem supplies
   /// its own (always so when it does not).
   bool limited_memory_hessian = false;

@@ -443,6 +443,18 @@ TEST(CollocationProblem, BadProblemsNameTheField) {
   bad.min_duration_s = 0.1;
   expectMessage(bad, "max_duration_s");
   bad = p;
+  bad.max_duration_s = 2.0;  // a free final time, with the exact Hessian asked for
+  bad.min_duration_s = 0.5;
+  CollocationOptions exact;
+  exact.exact_hessian = true;
+  EXPECT_NO_THROW(makeCollocationNlp(slider, bad, {}));
+  try {
+    makeCollocationNlp(slider, bad, exact);
+    ADD_FAILURE() << "the exact Hessian with a free final time was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("exact_hessian"), std::string::npos) << e.what();
+  }
+  bad = p;
   bad.periodicity = {{"joint", "knee", 1.0}};
   expectMessage(bad, "periodicity[0].mirror_dof");
   bad = p;

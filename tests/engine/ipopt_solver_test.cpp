@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "engine/ipopt_solver.h"
 
@@ -175,6 +177,30 @@ TEST(IpoptSolver, AnExceptionFromACallbackStopsTheSolveWithItsMessage) {
       EXPECT_GT(r.iterations, 0);
     }
   }
+}
+
+/// HS071 whose constraints take 50 ms of wall-clock time and no CPU time: a model waiting on
+/// another thread or process.
+class SlowHs071 : public Hs071 {
+ public:
+  void constraints(const double* x, double* g) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    Hs071::constraints(x, g);
+  }
+};
+
+TEST(IpoptSolver, TheTimeLimitIsWallClockTime) {
+  SlowHs071 problem;
+  IpoptOptions o;
+  o.max_wall_s = 0.2;
+  const IpoptResult r = solveWithIpopt(problem, o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.status, "Maximum_WallTime_Exceeded");
+  EXPECT_LT(r.wall_s, 0.6);  // stopped at the first iteration past the limit
+  // Without the limit the same solve succeeds, later.
+  const IpoptResult full = solveWithIpopt(problem);
+  EXPECT_TRUE(full.success) << full.status;
+  EXPECT_GT(full.wall_s, 0.2);
 }
 
 }  // namespace

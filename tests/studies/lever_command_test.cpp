@@ -287,7 +287,7 @@ TEST(LeverCommand, AnIterationOrTimeLimitIsASealedFailure) {
   };
   for (const Case& c : {Case{"max_iterations: 3000", "max_iterations: 3", "Maximum_Iterations"},
                         Case{"max_iterations: 3000", "max_iterations: 3000\n  max_wall_s: 0.2",
-                             "Maximum_CpuTime_Exceeded"}}) {
+                             "Maximum_WallTime_Exceeded"}}) {
     const auto out = dir / ("out_" + c.status);
     const CommandRun run =
         dhsim::test::runDhsim("lever --quiet --intervals 6 --scenario " +
