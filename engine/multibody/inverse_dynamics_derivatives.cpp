@@ -23,11 +23,9 @@ InverseDynamicsDerivatives::InverseDynamicsDerivatives(const MultibodyTwin& twin
   const int nf = twin.numFrames(), n = twin.numDofs();
   const std::vector<TwinFrame>& frames = twin.frames();
   path_.resize(nf);
-  size_t longest = 0;
   for (int f = 0; f < nf; ++f) {
     if (frames[f].parent >= 0) path_[f] = path_[frames[f].parent];
     if (frames[f].dof >= 0) path_[f].push_back(frames[f].dof);
-    longest = std::max(longest, path_[f].size());
   }
   descendants_.resize(n);
   for (int f = 0; f < nf; ++f) {
@@ -38,21 +36,36 @@ InverseDynamicsDerivatives::InverseDynamicsDerivatives(const MultibodyTwin& twin
   axis_.resize(n);
   axis_inertia_.resize(n);
   axis_bias_.resize(n);
+  axis_momentum_.resize(n);
   for (auto* v : {&velocity_, &acceleration_, &momentum_, &inertial_force_, &external_})
     v->resize(nf);
   inertia_.resize(nf);
   bias_.resize(nf);
-  phi_by_q_.resize(6, static_cast<Eigen::Index>(longest));
-  phi_by_u_.resize(6, static_cast<Eigen::Index>(longest));
+  frame_wrench_.assign(nf, SpatialVector::Zero());
+  frame_wrench_by_q_.resize(nf);
+  frame_wrench_by_u_.resize(nf);
+  for (int f = 0; f < nf; ++f) {
+    const auto length = static_cast<Eigen::Index>(path_[f].size());
+    frame_wrench_by_q_[f].setZero(6, length);
+    frame_wrench_by_u_[f].setZero(6, length);
+  }
+  is_touched_.assign(nf, 0);
+  touched_.reserve(nf);
   tau_.resize(n);
   tau_q_.resize(n, n);
   tau_u_.resize(n, n);
   mass_.resize(n, n);
 }
 
+void InverseDynamicsDerivatives::touch(int frame) {
+  if (is_touched_[frame]) return;
+  is_touched_[frame] = 1;
+  touched_.push_back(frame);
+}
+
 void InverseDynamicsDerivatives::addExternalForceDerivatives(
     int frame, const SpatialVector& phi, const Eigen::Matrix<double, 6, Eigen::Dynamic>& phi_by_q,
-    const Eigen::Matrix<double, 6, Eigen::Dynamic>* phi_by_u) {
+    const Eigen::Matrix<double, 6, Eigen::Dynamic>& phi_by_u) {
   const std::vector<int>& path = path_[frame];
   const int length = static_cast<int>(path.size());
   for (int a = 0; a < length; ++a) {
@@ -63,7 +76,7 @@ void InverseDynamicsDerivatives::addExternalForceDerivatives(
       // Below k the axis S_i turns with q_k too.
       tau_q_(i, k) -=
           c >= a ? axis_[i].dot(phi_by_q.col(a) - turned) : axis_[i].dot(phi_by_q.col(a));
-      if (phi_by_u) tau_u_(i, k) -= axis_[i].dot(phi_by_u->col(a));
+      tau_u_(i, k) -= axis_[i].dot(phi_by_u.col(a));
     }
   }
 }
@@ -117,16 +130,33 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
         R * row.inertia_F_kg_m2 * R.transpose() +
         (cross_frame * cross_frame - cross_ground * cross_ground) / row.mass_kg;
     const SpatialMatrix I = spatialInertia(row.mass_kg, h_ground, inertia_O);
-    const SpatialMatrix X = motionCrossMatrix(v);
     inertia_[f] = I;
     momentum_[f] = I * v;
     inertial_force_[f] = I * a + crossForce(v, momentum_[f]);
-    bias_[f] = -X.transpose() * I - I * X;
+    // (v x*) I - I (v x) by 3x3 blocks, with W = [w]x, V = [v_O]x, H = [h]x, A = I_O:
+    // [[W A - A W - (V H + H V), K], [-K, 0]], K = [w x h + m v_O]x, and A W = -(W A)^T.
+    const Eigen::Vector3d w_f = v.head<3>(), v_f = v.tail<3>();
+    const Eigen::Matrix3d WA = crossMatrix(w_f) * inertia_O;
+    const Eigen::Matrix3d K = crossMatrix(w_f.cross(h_ground) + row.mass_kg * v_f);
+    SpatialMatrix& B = bias_[f];
+    B.topLeftCorner<3, 3>() = WA + WA.transpose() - h_ground * v_f.transpose() -
+                              v_f * h_ground.transpose() +
+                              2.0 * v_f.dot(h_ground) * Eigen::Matrix3d::Identity();
+    B.topRightCorner<3, 3>() = K;
+    B.bottomLeftCorner<3, 3>() = -K;
+    B.bottomRightCorner<3, 3>().setZero();
   }
 
   tau_q_.setZero();
   tau_u_.setZero();
   mass_.setZero();
+  for (int j : touched_) {
+    frame_wrench_[j].setZero();
+    frame_wrench_by_q_[j].setZero();
+    frame_wrench_by_u_[j].setZero();
+    is_touched_[j] = 0;
+  }
+  touched_.clear();
 
   // Contact: the wrench about the ground origin and its derivatives.
   for (const ContactSphereInfo& s : twin_.contactSpheres()) {
@@ -152,8 +182,9 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
         g(3 + r, c) = force[r].d[c];
       }
     }
-    external_[j] += phi;
     const std::vector<int>& path = path_[j];
+    touch(j);
+    frame_wrench_[j] += phi;
     for (size_t a = 0; a < path.size(); ++a) {
       const int k = path[a];
       const SpatialVector& s_k = axis_[k];
@@ -162,11 +193,10 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
       const SpatialVector turn = crossMotion(s_k, v_rel);  // d v_j / d q_k
       const Eigen::Vector3d dp = pointVelocity(s_k, p);
       const Eigen::Vector3d dv = turn.head<3>().cross(p) + w.cross(dp) + turn.tail<3>();
-      phi_by_q_.col(a) =
+      frame_wrench_by_q_[j].col(a) +=
           g.leftCols<3>() * dp + g.middleCols<3>(3) * turn.head<3>() + g.rightCols<3>() * dv;
-      phi_by_u_.col(a) = g.middleCols<3>(3) * s_k.head<3>() + g.rightCols<3>() * dp;
+      frame_wrench_by_u_[j].col(a) += g.middleCols<3>(3) * s_k.head<3>() + g.rightCols<3>() * dp;
     }
-    addExternalForceDerivatives(j, phi, phi_by_q_, &phi_by_u_);
   }
 
   // Point loads: constant force and moment at a point moving with its frame.
@@ -175,14 +205,17 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
     const models::Point& point = m.points()[load.point];
     const int j = point.frame;
     const Eigen::Vector3d x = positions_.R_GF[j] * point.position_m + positions_.p_GF_m[j];
-    const SpatialVector phi = spatial(x.cross(load.force_G_N) + load.moment_G_Nm, load.force_G_N);
-    external_[j] += phi;
+    touch(j);
+    frame_wrench_[j] += spatial(x.cross(load.force_G_N) + load.moment_G_Nm, load.force_G_N);
     const std::vector<int>& path = path_[j];
     for (size_t a = 0; a < path.size(); ++a) {
-      phi_by_q_.col(a) =
-          spatial(pointVelocity(axis_[path[a]], x).cross(load.force_G_N), Eigen::Vector3d::Zero());
+      frame_wrench_by_q_[j].col(a).head<3>() +=
+          pointVelocity(axis_[path[a]], x).cross(load.force_G_N);
     }
-    addExternalForceDerivatives(j, phi, phi_by_q_, nullptr);
+  }
+  for (int j : touched_) {
+    external_[j] = frame_wrench_[j];
+    addExternalForceDerivatives(j, frame_wrench_[j], frame_wrench_by_q_[j], frame_wrench_by_u_[j]);
   }
 
   // Composites over each subtree, and tau.
@@ -201,6 +234,7 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
     const int f = twin_.dofFrames()[k];
     axis_inertia_[k] = inertia_[f] * axis_[k];
     axis_bias_[k] = bias_[f].transpose() * axis_[k];
+    axis_momentum_[k] = crossForce(axis_[k], momentum_[f]);
   }
 
   // The rigid bodies' derivatives, DOF k by DOF k.
@@ -221,11 +255,10 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
       mass_(i, k) = axis_[i].dot(axis_inertia_[k]);
     }
     for (int i : descendants_[k]) {
-      const SpatialVector& s_i = axis_[i];
-      const SpatialVector& h_i = momentum_[twin_.dofFrames()[i]];
-      tau_q_(i, k) -= axis_inertia_[i].dot(e) + crossMotion(s_i, w).dot(h_i) + axis_bias_[i].dot(w);
-      tau_u_(i, k) +=
-          axis_bias_[i].dot(s) - 2.0 * axis_inertia_[i].dot(w) + crossMotion(s_i, s).dot(h_i);
+      // S_i . (a x* h_i) = -a . (S_i x* h_i) for a motion a.
+      const SpatialVector bias = axis_bias_[i] - axis_momentum_[i];
+      tau_q_(i, k) -= axis_inertia_[i].dot(e) + bias.dot(w);
+      tau_u_(i, k) += bias.dot(s) - 2.0 * axis_inertia_[i].dot(w);
       mass_(i, k) = axis_inertia_[i].dot(s);
     }
   }

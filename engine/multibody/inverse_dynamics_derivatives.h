@@ -42,11 +42,13 @@ class InverseDynamicsDerivatives {
   const Eigen::MatrixXd& massMatrix() const { return mass_; }
 
  private:
-  /// Adds the derivatives of a force phi on frame j that depends on q and u through
-  /// d phi / d q_k and d phi / d u_k (columns in the order of path_[j]).
+  /// Marks a frame as carrying external forces in this evaluation.
+  void touch(int frame);
+  /// Adds the derivatives of the external wrench phi on a frame, which depends on q and u through
+  /// d phi / d q_k and d phi / d u_k (columns in the order of path_[frame]).
   void addExternalForceDerivatives(int frame, const SpatialVector& phi,
                                    const Eigen::Matrix<double, 6, Eigen::Dynamic>& phi_by_q,
-                                   const Eigen::Matrix<double, 6, Eigen::Dynamic>* phi_by_u);
+                                   const Eigen::Matrix<double, 6, Eigen::Dynamic>& phi_by_u);
 
   const MultibodyTwin& twin_;
   TwinWorkspace<double> positions_;
@@ -56,9 +58,15 @@ class InverseDynamicsDerivatives {
   std::vector<std::vector<int>> descendants_;
   std::vector<SpatialVector> axis_;  ///< per DOF
   std::vector<SpatialVector> velocity_, acceleration_, momentum_, inertial_force_, external_;
-  std::vector<SpatialMatrix> inertia_, bias_;            ///< composite Ic and Bc per frame
-  std::vector<SpatialVector> axis_inertia_, axis_bias_;  ///< Ic S and Bc^T S per DOF
-  Eigen::Matrix<double, 6, Eigen::Dynamic> phi_by_q_, phi_by_u_;
+  std::vector<SpatialMatrix> inertia_, bias_;  ///< composite Ic and Bc per frame
+  /// Per DOF: Ic S, Bc^T S and S x* h over its subtree.
+  std::vector<SpatialVector> axis_inertia_, axis_bias_, axis_momentum_;
+  /// Per frame: the external wrench on it and its derivatives (columns along path_), and which
+  /// frames carry one.
+  std::vector<SpatialVector> frame_wrench_;
+  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> frame_wrench_by_q_, frame_wrench_by_u_;
+  std::vector<char> is_touched_;
+  std::vector<int> touched_;
   Eigen::VectorXd tau_;
   Eigen::MatrixXd tau_q_, tau_u_, mass_;
 };
