@@ -10,6 +10,8 @@
 
 #include "engine/human_performance_measures.h"
 #include "engine/ipopt_solver.h"
+#include "engine/multibody/inverse_dynamics_derivatives.h"
+#include "engine/multibody/multibody_twin.h"
 #include "models/joint_strength.h"
 
 namespace dhsim::engine {
@@ -302,13 +304,13 @@ class PostureNlp : public NlpProblem {
  public:
   PostureNlp(const AvatarSystem& avatar, const models::JointStrength* strength, Resolved r,
              const Eigen::VectorXd& start_q, bool closest, SimTK::State& state,
-             SimTK::State& fd_state)
+             InverseDynamicsDerivatives& derivatives)
       : avatar_(avatar),
         strength_(strength),
         r_(std::move(r)),
         closest_(closest),
         state_(state),
-        fd_state_(fd_state) {
+        derivatives_(derivatives) {
     const models::AvatarModel& m = avatar.model();
     const int nf = static_cast<int>(r_.free.size());
     if (closest_) r_.scale.setOnes();  // the distance's geometry, not the measure's weights
@@ -668,32 +670,18 @@ class PostureNlp : public NlpProblem {
     if (w.effort > 0.0) h += factor * w.effort * effortHessian();
   }
 
-  /// d G_free / d q_free (free x free) at posture q, G the gravity torques: central differences of
-  /// inverse dynamics in fd_state_.
-  Eigen::MatrixXd gravityJacobianAt(Eigen::VectorXd q) {
-    const int nf = numVariables();
-    Eigen::MatrixXd jac(nf, nf);
+  /// d G_free / d q_free (free x free) at posture q, G the gravity torques: the twin's exact
+  /// derivatives of inverse dynamics at u = udot = 0.
+  Eigen::MatrixXd gravityJacobianAt(const Eigen::VectorXd& q) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
-    for (int j = 0; j < nf; ++j) {
-      const int k = r_.free[j];
-      const double q0 = q[k], step = 1e-5 * std::max(1.0, std::abs(q0));
-      q[k] = q0 + step;
-      avatar_.setQ(fd_state_, q);
-      const Eigen::VectorXd plus = avatar_.inverseDynamics(fd_state_, zero);
-      q[k] = q0 - step;
-      avatar_.setQ(fd_state_, q);
-      const Eigen::VectorXd minus = avatar_.inverseDynamics(fd_state_, zero);
-      q[k] = q0;
-      const Eigen::VectorXd column = (plus - minus) / (2.0 * step);
-      jac.col(j) = column(r_.free);
-    }
-    return jac;
+    derivatives_.compute(q, zero, zero);
+    return derivatives_.tauByQ()(r_.free, r_.free);
   }
 
   /// The effort's Hessian with respect to the free q: 2 (J_r^T J_r + sum_k r_k d2 r_k) for the
   /// strength ratios r_k = tau_k(q) s_k(q_k), s_k = 1 / S_k. With w_k = r_k s_k, sum_k r_k d2 r_k
   /// = d2 (w . G) + the s_k' and s_k'' terms, and d2 (w . G) = d3 V[w] (G is the gradient of the
-  /// potential energy V), the derivative along w of dG/dq, by central differences. (The
+  /// potential energy V), the derivative along w of the exact dG/dq, by central differences. (The
   /// Gauss-Newton part alone left Ipopt stalled at its iteration limit.)
   Eigen::MatrixXd effortHessian() {
     gravityDerivatives();
@@ -743,32 +731,31 @@ class PostureNlp : public NlpProblem {
     return ratio;
   }
 
-  /// Central differences over the free DOFs of the gravity torques (numDofs x free) and, with
-  /// effort weighted, of the strength ratios (actuated x free), at the current posture.
+  /// The gravity torques' Jacobian over the free DOFs (numDofs x free; the twin's exact
+  /// derivatives) and, with effort weighted, the strength ratios' (actuated x free), at the
+  /// current posture. r_k = G_k s_k(q_k) with s_k = 1 / S_k in G_k's direction:
+  /// dr_k / dq = s_k dG_k / dq + G_k s_k' e_k, s_k' by central differences of the strength model.
   void gravityDerivatives() {
     if (gravity_derivatives_valid_) return;
     const int nf = numVariables();
-    const bool effort = r_.weights.effort > 0.0;
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q_.size());
-    Eigen::VectorXd g_plus, g_minus, r_plus, r_minus;
-    gravity_jacobian_.resize(q_.size(), nf);
-    ratio_jacobian_.resize(r_.actuated.size(), nf);
-    Eigen::VectorXd q = q_;
-    for (int i = 0; i < nf; ++i) {
-      const int k = r_.free[i];
-      const double step = 1e-5 * std::max(1.0, std::abs(q_[k]));
-      for (int side : {1, -1}) {
-        q[k] = q_[k] + side * step;
-        avatar_.setQ(fd_state_, q);
-        Eigen::VectorXd& g = side > 0 ? g_plus : g_minus;
-        if (effort)
-          (side > 0 ? r_plus : r_minus) = strengthRatios(fd_state_, q, g);
-        else
-          g = avatar_.inverseDynamics(fd_state_, zero);
+    derivatives_.compute(q_, zero, zero);
+    gravity_jacobian_ = derivatives_.tauByQ()(Eigen::all, r_.free);
+    if (r_.weights.effort > 0.0) {
+      const Eigen::VectorXd& tau = derivatives_.tau();
+      ratio_jacobian_.resize(r_.actuated.size(), nf);
+      for (size_t a = 0; a < r_.actuated.size(); ++a) {
+        const int k = r_.actuated[a];
+        const double q0 = q_[k], step = 1e-5 * std::max(1.0, std::abs(q0));
+        const double s0 = 1.0 / torqueStrength(*strength_, k, q0, tau[k]);
+        const double ds = (1.0 / torqueStrength(*strength_, k, q0 + step, tau[k]) -
+                           1.0 / torqueStrength(*strength_, k, q0 - step, tau[k])) /
+                          (2.0 * step);
+        ratio_jacobian_.row(a) = s0 * gravity_jacobian_.row(k);
+        for (int i = 0; i < nf; ++i) {
+          if (r_.free[i] == k) ratio_jacobian_(a, i) += tau[k] * ds;
+        }
       }
-      q[k] = q_[k];
-      gravity_jacobian_.col(i) = (g_plus - g_minus) / (2.0 * step);
-      if (effort) ratio_jacobian_.col(i) = (r_plus - r_minus) / (2.0 * step);
     }
     gravity_derivatives_valid_ = true;
   }
@@ -778,7 +765,7 @@ class PostureNlp : public NlpProblem {
   Resolved r_;
   bool closest_;
   SimTK::State& state_;
-  SimTK::State& fd_state_;
+  InverseDynamicsDerivatives& derivatives_;
   Eigen::VectorXd start_;
   int m_ = 0;
   std::vector<int> rows_, cols_;
@@ -798,8 +785,9 @@ class OwningPostureNlp : public NlpProblem {
   OwningPostureNlp(const AvatarSystem& avatar, const models::JointStrength* strength, Resolved r,
                    const Eigen::VectorXd& start, bool closest)
       : state_(avatar.makeState()),
-        fd_state_(avatar.makeState()),
-        nlp_(avatar, strength, std::move(r), start, closest, state_, fd_state_) {}
+        twin_(avatar),
+        derivatives_(twin_),
+        nlp_(avatar, strength, std::move(r), start, closest, state_, derivatives_) {}
   int numVariables() const override { return nlp_.numVariables(); }
   int numConstraints() const override { return nlp_.numConstraints(); }
   void bounds(Eigen::VectorXd& a, Eigen::VectorXd& b, Eigen::VectorXd& c,
@@ -823,7 +811,9 @@ class OwningPostureNlp : public NlpProblem {
   }
 
  private:
-  SimTK::State state_, fd_state_;
+  SimTK::State state_;
+  MultibodyTwin twin_;
+  InverseDynamicsDerivatives derivatives_;
   PostureNlp nlp_;
 };
 
@@ -966,6 +956,8 @@ Eigen::VectorXd closestPostureLm(const AvatarSystem& avatar, SimTK::State& state
 
 struct PosturePredictor::Scratch {
   SimTK::State state, fd_state;
+  std::unique_ptr<MultibodyTwin> twin;
+  std::unique_ptr<InverseDynamicsDerivatives> derivatives;
 };
 
 PosturePredictor::PosturePredictor(const AvatarSystem& avatar)
@@ -984,6 +976,8 @@ PosturePredictor::PosturePredictor(const AvatarSystem& avatar)
   }
   scratch_->state = avatar.makeState();
   scratch_->fd_state = avatar.makeState();
+  scratch_->twin = std::make_unique<MultibodyTwin>(avatar);
+  scratch_->derivatives = std::make_unique<InverseDynamicsDerivatives>(*scratch_->twin);
 }
 
 PosturePredictor::~PosturePredictor() = default;
@@ -1096,7 +1090,8 @@ PostureSolution PosturePredictor::solve(const PostureProblem& problem,
   auto run = [&](const Eigen::VectorXd& q0, bool closest, Eigen::VectorXd& q_out,
                  int max_iterations) {
     options.max_iterations = max_iterations;
-    PostureNlp nlp(avatar_, strength_.get(), r, q0, closest, scratch_->state, scratch_->fd_state);
+    PostureNlp nlp(avatar_, strength_.get(), r, q0, closest, scratch_->state,
+                   *scratch_->derivatives);
     const IpoptResult result = solveWithIpopt(nlp, options);
     iterations += result.iterations;
     q_out = result.x.size() == nlp.numVariables() && result.x.allFinite() ? nlp.postureOf(result.x)

@@ -3,13 +3,13 @@
 // joint limits); point targets are equality constraints whose Jacobian rows are Simbody station
 // Jacobians, direction targets inequality constraints from the body's angular-velocity Jacobian,
 // floors and obstacle boxes inequality constraints. Gradients: exact for displacement, discomfort,
-// potential energy (its gradient is the gravity torque vector from inverse dynamics) and the
-// constraints; central differences of the gravity torques for effort. Ipopt gets the Hessian of the
-// Lagrangian: the constraints' kinematic curvature exactly from the point and angular Jacobians
-// (for DOF a on the chain to DOF b, d J_b / d q_a = omega_a x J_b), the joint measures' closed-form
-// second derivatives, differences of the gravity torques for potential energy and, for effort, the
-// strength ratios' Jacobian and curvature (the third derivative of the potential energy along the
-// ratios, by differences of the gravity-torque Jacobian).
+// potential energy (its gradient is the gravity torque vector from inverse dynamics), effort (the
+// gravity torques' Jacobian from the differentiable twin, engine/multibody) and the constraints.
+// Ipopt gets the Hessian of the Lagrangian: the constraints' kinematic curvature exactly from the
+// point and angular Jacobians (for DOF a on the chain to DOF b, d J_b / d q_a = omega_a x J_b), the
+// joint measures' closed-form second derivatives, the twin's gravity-torque Jacobian for potential
+// energy and, for effort, the strength ratios' Jacobian and curvature (the third derivative of the
+// potential energy along the ratios, by differences of the exact gravity-torque Jacobian).
 //
 // From a warm start Ipopt minimizes the measure under the constraints directly (at most 30
 // iterations). Otherwise, or when that does not reach every target, the closest posture comes

@@ -345,11 +345,10 @@ TEST(PosturePrediction, GradientsMatchFiniteDifferences) {
     Eigen::VectorXd x(nlp->numVariables());
     nlp->initialGuess(x);
     checkDerivatives(*nlp, x, 1e-6);
-    // Effort: its gradient is itself a forward difference (step 1e-7), so it is good to ~1e-6
-    // of the gradient's scale.
+    // Effort: exact too (the twin's gravity-torque Jacobian).
     p.weights = {0.0, 0.0, 1.0, 0.0};
     auto effort = makePostureNlp(avatar, &strength, p, q, closest);
-    checkDerivatives(*effort, x, 1e-5);
+    checkDerivatives(*effort, x, 1e-6);
   }
 }
 
