@@ -8,7 +8,7 @@
 #include <memory>
 #include <random>
 
-#include "engine/avatar_system.h"
+#include "engine/multibody/avatar_system.h"
 #include "models/avatar_scaling.h"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <memory>
 #include <random>
 
-#include "engine/avatar_system.h"
+#include "engine/multibody/avatar_system.h"
 #include "engine/multibody/dual_inverse_dynamics_derivatives.h"
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"

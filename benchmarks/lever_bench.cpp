@@ -15,8 +15,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/collocation.h"
-#include "engine/ipopt_solver.h"
+#include "engine/optimal_control/collocation.h"
+#include "engine/optimal_control/ipopt_solver.h"
 #include "studies/lever_results.h"
 #include "studies/lever_scenario.h"
 

@@ -8,7 +8,7 @@
 
 #include <memory>
 
-#include "engine/posture_prediction.h"
+#include "engine/posture/posture_prediction.h"
 #include "models/avatar_scaling.h"
 #include "studies/ergonomics_scenario.h"
 #include "studies/zone_differentiation.h"

@@ -6,8 +6,8 @@
 #include <Simbody.h>
 
 #include "controllers/posture_hold.h"
-#include "engine/avatar_system.h"
-#include "engine/simulator.h"
+#include "engine/multibody/avatar_system.h"
+#include "engine/simulation/simulator.h"
 #include "models/avatar_scaling.h"
 
 namespace {

@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/avatar_system.h"
+#include "engine/multibody/avatar_system.h"
 
 namespace dhsim::controllers {
 

@@ -6,7 +6,7 @@
 // inverted pendulum the body makes over its ankles).
 
 #include "controllers/pd_gains.h"
-#include "engine/controller.h"
+#include "engine/simulation/controller.h"
 
 namespace dhsim::controllers {
 

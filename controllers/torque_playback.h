@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "engine/controller.h"
-#include "engine/trajectory.h"
+#include "engine/simulation/controller.h"
+#include "engine/simulation/trajectory.h"
 
 namespace dhsim::controllers {
 

@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "engine/avatar_system.h"
+#include "engine/multibody/avatar_system.h"
 
 namespace dhsim::controllers {
 

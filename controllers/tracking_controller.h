@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "controllers/pd_gains.h"
-#include "engine/controller.h"
-#include "engine/trajectory.h"
+#include "engine/simulation/controller.h"
+#include "engine/simulation/trajectory.h"
 
 namespace dhsim::controllers {
 

@@ -1,22 +1,22 @@
 add_library(dhsim_engine
-  avatar_system.cpp
-  trajectory.cpp
-  gltf_export.cpp
-  trajectory_io.cpp
-  passive_joint_force.cpp
-  ground_contact.cpp
-  joint_actuator_force.cpp
-  external_load_force.cpp
-  simulator.cpp
-  ipopt_solver.cpp
-  collocation.cpp
-  trapezoidal_transcription.cpp
-  hermite_simpson_transcription.cpp
-  human_performance_measures.cpp
-  posture_prediction.cpp
-  multibody/multibody_twin.cpp
+  multibody/avatar_system.cpp
   multibody/dual_inverse_dynamics_derivatives.cpp
+  multibody/external_load_force.cpp
+  multibody/ground_contact.cpp
   multibody/inverse_dynamics_derivatives.cpp
+  multibody/joint_actuator_force.cpp
+  multibody/multibody_twin.cpp
+  multibody/passive_joint_force.cpp
+  simulation/gltf_export.cpp
+  simulation/simulator.cpp
+  simulation/trajectory.cpp
+  simulation/trajectory_io.cpp
+  optimal_control/collocation.cpp
+  optimal_control/hermite_simpson_transcription.cpp
+  optimal_control/ipopt_solver.cpp
+  optimal_control/trapezoidal_transcription.cpp
+  posture/human_performance_measures.cpp
+  posture/posture_prediction.cpp
 )
 target_include_directories(dhsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_engine

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/avatar_system.h"
-#include "engine/gltf_export.h"
+#include "engine/multibody/avatar_system.h"
+#include "engine/simulation/gltf_export.h"
 #include "models/avatar_scaling.h"
 #include "models/avatar_writer.h"
 #include "studies/avatar_summary.h"

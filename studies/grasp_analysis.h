@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/avatar_system.h"
+#include "engine/multibody/avatar_system.h"
 
 namespace SimTK {
 class State;

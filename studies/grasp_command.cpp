@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "engine/gltf_export.h"
-#include "engine/posture_prediction.h"
+#include "engine/posture/posture_prediction.h"
+#include "engine/simulation/gltf_export.h"
 #include "models/joint_strength.h"
 #include "studies/ergonomics_scenario.h"
 #include "studies/grasp_analysis.h"

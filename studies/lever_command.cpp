@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "engine/collocation.h"
-#include "engine/gltf_export.h"
-#include "engine/trajectory_io.h"
+#include "engine/optimal_control/collocation.h"
+#include "engine/simulation/gltf_export.h"
+#include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
 #include "studies/lever_results.h"
 #include "studies/lever_scenario.h"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/ocp_problem.h"
-#include "engine/trajectory.h"
+#include "engine/optimal_control/ocp_problem.h"
+#include "engine/simulation/trajectory.h"
 #include "studies/lever_scenario.h"
 #include "studies/solution_verification.h"
 

@@ -26,7 +26,7 @@
 //            threads: 1,                       # collocation worker threads; 0: one per core
 //            central_differences: false,       # true: dynamics Jacobian by central differences
 //                                              # instead of the exact derivatives
-//            hessian: limited-memory,          # or exact (engine/collocation.h)
+//            hessian: limited-memory,          # or exact (engine/optimal_control/collocation.h)
 //            ipopt: {mu_strategy: adaptive}}   # further Ipopt options by name
 //
 // Everything but `handle.start` and `handle.end` has the defaults shown. Positions are relative to
@@ -40,10 +40,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/avatar_system.h"
-#include "engine/collocation.h"
-#include "engine/ocp_problem.h"
-#include "engine/trajectory.h"
+#include "engine/multibody/avatar_system.h"
+#include "engine/optimal_control/collocation.h"
+#include "engine/optimal_control/ocp_problem.h"
+#include "engine/simulation/trajectory.h"
 #include "models/body_dimensions.h"
 #include "studies/simulation_scenario.h"
 

@@ -7,8 +7,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "engine/trajectory.h"
-#include "engine/trajectory_io.h"
+#include "engine/simulation/trajectory.h"
+#include "engine/simulation/trajectory_io.h"
 #include "physiology/motion_demand.h"
 #include "physiology/person_strength.h"
 #include "physiology/physiology_simulation.h"

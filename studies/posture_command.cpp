@@ -6,8 +6,8 @@
 #include <optional>
 #include <sstream>
 
-#include "engine/gltf_export.h"
-#include "engine/posture_prediction.h"
+#include "engine/posture/posture_prediction.h"
+#include "engine/simulation/gltf_export.h"
 #include "studies/ergonomics_scenario.h"
 #include "studies/input_ranges.h"
 #include "studies/result_folder.h"

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/avatar_system.h"
-#include "engine/posture_solution.h"
+#include "engine/multibody/avatar_system.h"
+#include "engine/posture/posture_solution.h"
 
 namespace dhsim::studies {
 

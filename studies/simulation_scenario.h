@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/simulator.h"
-#include "engine/system_options.h"
+#include "engine/multibody/system_options.h"
+#include "engine/simulation/simulator.h"
 #include "models/body_dimensions.h"
 
 namespace YAML {

@@ -6,9 +6,9 @@
 #include <map>
 #include <string>
 
-#include "engine/avatar_system.h"
-#include "engine/ocp_problem.h"
-#include "engine/simulator.h"
+#include "engine/multibody/avatar_system.h"
+#include "engine/optimal_control/ocp_problem.h"
+#include "engine/simulation/simulator.h"
 
 namespace dhsim::studies {
 

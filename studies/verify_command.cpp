@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "engine/trajectory_io.h"
+#include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
 #include "studies/lever_results.h"
 #include "studies/lever_scenario.h"

@@ -1,9 +1,9 @@
 #include "studies/zone_differentiation.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
@@ -11,8 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "engine/avatar_system.h"
-#include "engine/posture_prediction.h"
+#include "engine/multibody/avatar_system.h"
+#include "engine/posture/posture_prediction.h"
 
 namespace dhsim::studies {
 namespace {

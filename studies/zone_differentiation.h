@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/posture_problem.h"
+#include "engine/posture/posture_problem.h"
 #include "models/avatar_model.h"
 
 namespace dhsim::studies {

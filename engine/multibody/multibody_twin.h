@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/avatar_system.h"
+#include "engine/multibody/avatar_system.h"
 
 namespace dhsim::engine {
 

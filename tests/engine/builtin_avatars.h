@@ -8,7 +8,7 @@
 #include <ostream>
 #include <string>
 
-#include "engine/avatar_system.h"
+#include "engine/multibody/avatar_system.h"
 
 namespace dhsim::test {
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/trajectory_io.h"
+#include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
 #include "physiology/scenario_reader.h"
 #include "studies/command_line.h"

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "engine/trajectory_io.h"
+#include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
 #include "models/avatar_scaling.h"
 #include "studies/lever_scenario.h"

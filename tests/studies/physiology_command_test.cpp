@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/trajectory_io.h"
+#include "engine/simulation/trajectory_io.h"
 #include "physiology/joint_group.h"
 #include "physiology/person_strength.h"
 #include "studies/time_series_plot.h"

@@ -4,7 +4,7 @@
 
 #include <Simbody.h>
 
-#include "engine/collocation.h"
+#include "engine/optimal_control/collocation.h"
 #include "studies/solution_verification.h"
 #include "tests/engine/test_models.h"
 

@@ -12,12 +12,12 @@
 #include <cmath>
 #include <random>
 
-#include "engine/avatar_system.h"
+#include "engine/multibody/avatar_system.h"
 #include "engine/multibody/dual_inverse_dynamics_derivatives.h"
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"
 #include "tests/engine/builtin_avatars.h"
-#include "tests/engine/collocation_fixtures.h"
+#include "tests/engine/optimal_control/collocation_fixtures.h"
 
 namespace dhsim::engine {
 namespace {

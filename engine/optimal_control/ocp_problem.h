@@ -1,0 +1,151 @@
+#pragma once
+// An optimal control problem over an AvatarSystem, and its solution. The solver (collocation.h)
+// transcribes it; the problem itself holds no solver state.
+
+#include <Eigen/Core>
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/simulation/trajectory.h"
+
+namespace dhsim::engine {
+
+/// A named point kept at a target (in ground, m): at the collocation point nearest `time_s`, or at
+/// every collocation point when `whole_motion` (a hand on the steering wheel; a handle moving on a
+/// path: the target then depends on time). tolerance_m = 0: equal; > 0: within that distance,
+/// ||x(q(t)) - p(t)|| <= tolerance.
+struct PointTarget {
+  std::string point;
+  std::function<Eigen::Vector3d(double t_s)> target_G_m;
+  bool whole_motion = false;
+  double time_s = 0.0;
+  double tolerance_m = 0.0;
+};
+
+/// A point kept inside an axis-aligned box of ground (m; +-infinity leaves a side open: above the
+/// floor is lower_G_m.z() = 0), at every collocation point when `whole_motion`, else at the point
+/// nearest `time_s`.
+struct PointBound {
+  std::string point;
+  Eigen::Vector3d lower_G_m;
+  Eigen::Vector3d upper_G_m;
+  bool whole_motion = true;
+  double time_s = 0.0;
+};
+
+/// Periodicity of a DOF: q(T) = sign q_mirror(0) and u(T) = sign u_mirror(0). For gait the mirror
+/// of a left-side DOF is its right-side twin (sign -1 for DOFs whose positive sense flips, such as
+/// pelvis_list); empty `mirror_dof`: the DOF itself.
+struct Periodicity {
+  std::string dof;
+  std::string mirror_dof;
+  double sign = 1.0;
+};
+
+/// An average speed of a DOF over the motion: (q(T) - q(0)) / T = speed (m/s or rad/s).
+struct AverageSpeed {
+  std::string dof;
+  double speed = 0.0;
+};
+
+/// A goal term tracking a point: weight x integral of |x(q(t)) - target(t)|^2 dt (m^2 s).
+struct PointTracking {
+  std::string point;
+  std::function<Eigen::Vector3d(double t_s)> target_G_m;
+  double weight = 1.0;
+};
+
+struct OcpProblem {
+  /// DOFs the optimizer moves (DH names); every other DOF is held at `held_posture`.
+  std::vector<std::string> free_dofs;
+  /// Posture of the held DOFs (DH order, dim numDofs); empty: the neutral posture.
+  Eigen::VectorXd held_posture;
+  /// Duration of the motion (s); with free final time, its initial guess.
+  double duration_s = 1.0;
+  /// Free final time: when max_duration_s > 0 the duration is a variable in [min_duration_s,
+  /// max_duration_s]. Point targets and bounds "at a time" then keep the collocation point they
+  /// have at duration_s (the same fraction of the motion).
+  double min_duration_s = 0.0;
+  double max_duration_s = 0.0;
+  int intervals = 20;
+  std::string transcription = "hermite-simpson";  ///< or "trapezoidal"
+  /// Bounds on every free DOF's speed (rad/s or m/s) and acceleration.
+  double max_speed = 30.0;
+  double max_acceleration = 1e4;
+  /// Torque bounds per free DOF [min, max] (N m or N); a DOF not named is bounded by
+  /// +-default_torque_bound.
+  std::map<std::string, std::pair<double, double>> torque_bounds;
+  double default_torque_bound = 1e4;
+  /// Endpoint constraints: DOF -> value (rad, m; rad/s, m/s).
+  std::map<std::string, double> initial_q, initial_u, final_q, final_u;
+  /// Effort goal: effort_weight x integral of sum_i (tau_i / torque_scale_i)^2 dt; scale 1 when not
+  /// named.
+  double effort_weight = 1.0;
+  std::map<std::string, double> torque_scale;
+  /// A DOF without a torque_scale is scaled by its isometric strength at neutral (the larger of
+  /// |tau_max| and |tau_min|, needs actuators) instead of 1.
+  bool normalize_effort_by_strength = false;
+  /// Metabolic energy goal (the Santos estimate, methods.md): metabolic_weight x integral of
+  /// [sum_i |tau_i qdot_i| + sum_i h_i |tau_i| + basal_rate_W] dt over the free DOFs, J, with the
+  /// absolute values smoothed as sqrt(x^2 + eps^2) (eps in W for the power terms and N m for the
+  /// torque terms). h_i (W per N m) from maintenance_heat, else default_maintenance_heat.
+  double metabolic_weight = 0.0;
+  double default_maintenance_heat = 0.0;
+  std::map<std::string, double> maintenance_heat;
+  double basal_rate_W = 0.0;
+  double smooth_abs_epsilon = 1e-2;
+  /// Joint displacement goal: weight x integral of sum_i (q_i - q_N,i)^2 dt over the free DOFs
+  /// outside the global branch (rad^2 s), q_N the model's neutral values.
+  double displacement_weight = 0.0;
+  /// Discomfort goal: weight x integral of Marler's discomfort (human_performance_measures.h, the
+  /// published gamma per DOF) over the same DOFs (s).
+  double discomfort_weight = 0.0;
+  /// Final-time goal: weight x T (s).
+  double final_time_weight = 0.0;
+  /// Joint tracking goal: weight x integral of sum (q - q_ref(t))^2 dt over the free DOFs that have
+  /// a "q/<dof>" column in joint_reference (linear between its rows).
+  double joint_tracking_weight = 0.0;
+  Trajectory joint_reference;
+  std::vector<PointTracking> point_tracking;
+  /// Torque-rate smoothness goal: weight x sum over neighbouring collocation points of
+  /// ((tau_k+1 - tau_k) / scale)^2 / dt (the integral of the squared normalized torque rate).
+  double torque_rate_weight = 0.0;
+  /// Global (unactuated) DOFs among the free DOFs carry no torque unless residual actuators are
+  /// on; then their torques are penalized by residual_weight x integral of sum tau^2 dt.
+  bool residual_actuators = false;
+  double residual_weight = 1.0;
+
+  std::vector<PointTarget> point_targets;
+  std::vector<PointBound> point_bounds;
+  std::vector<Periodicity> periodicity;
+  std::vector<AverageSpeed> average_speeds;
+  /// Initial guess: columns q/, u/, udot/, tau/<dof> (a solution or a .sto read with
+  /// trajectory_io), resampled to the mesh over its own duration; DOFs or kinds it lacks take the
+  /// default guess, linear from the initial to the final posture. Empty: the default guess.
+  Trajectory initial_guess;
+  /// Keep each actuated free DOF's torque within its dynamic strength, tau_min(q, u) <= tau <=
+  /// tau_max(q, u), at every collocation point (needs an AvatarSystem built with actuators).
+  bool strength_limits = false;
+};
+
+struct OcpSolution {
+  bool success = false;
+  std::string status;   ///< Ipopt's status ("Solve_Succeeded", ...)
+  std::string message;  ///< on failure: what failed and the worst constraint
+  int iterations = 0;
+  double objective = 0.0;
+  /// Each goal's value at the solution (weight included): "effort", "metabolic", "displacement",
+  /// "discomfort", "final_time", "joint_tracking", "point_tracking", "torque_rate", "residual".
+  std::map<std::string, double> goals;
+  double max_constraint_violation = 0.0;  ///< over dynamics and kinematic defects
+  double wall_s = 0.0;
+  double duration_s = 0.0;  ///< the motion's duration (the solved one with free final time)
+  /// time, then q/<dof>, u/<dof>, udot/<dof>, tau/<dof> of the free DOFs at every collocation
+  /// point.
+  Trajectory trajectory;
+};
+
+}  // namespace dhsim::engine
