@@ -1,7 +1,8 @@
 // The lever pull (studies/scenarios/lever.yaml, 50th-percentile male, 30 free DOFs) with 50
 // Hermite-Simpson intervals from the default guess: time to solution, iterations, and where the
 // time goes (our function and Jacobian callbacks vs Ipopt's own work, mostly its linear algebra);
-// and the cost of one node's evaluation at 30 and 55 free DOFs. DHSIM_BENCH_LEVER_INTERVALS and
+// the cost of one node's evaluation at 30 and 55 free DOFs, and of one node's block of the Hessian
+// of the Lagrangian at 55. DHSIM_BENCH_LEVER_INTERVALS and
 // DHSIM_BENCH_MAX_ITERATIONS change the mesh and the iteration limit of the solve (for profiling);
 // DHSIM_BENCH_EXACT_HESSIAN=1 gives Ipopt the Hessian of the Lagrangian instead of its
 // limited-memory approximation.
@@ -158,5 +159,34 @@ void LeverNodeEvaluation(benchmark::State& bm) {
   bm.counters["jacobian_nonzeros"] = static_cast<double>(rows.size());
 }
 BENCHMARK(LeverNodeEvaluation)->Arg(30)->Arg(55)->Unit(benchmark::kMillisecond);
+
+/// The Hessian of the Lagrangian per collocation point with all 55 DOFs free (the lever's seated
+/// avatar, one Hermite-Simpson interval: three points), multipliers 0.1.
+void LagrangianHessian(benchmark::State& bm) {
+  dhsim::studies::LeverSetup setup = leverSetup(1);
+  const dhsim::models::AvatarModel& model = setup.avatar->model();
+  setup.problem.free_dofs.clear();
+  for (int k = 0; k < model.numDofs(); ++k)
+    setup.problem.free_dofs.push_back(model.frames()[model.dofFrame(k)].name);
+  setup.problem.initial_u.clear();
+  setup.problem.final_u.clear();
+  dhsim::engine::CollocationOptions options;
+  options.exact_hessian = true;
+  auto nlp = dhsim::engine::makeCollocationNlp(*setup.avatar, setup.problem, options);
+  Eigen::VectorXd x(nlp->numVariables());
+  nlp->initialGuess(x);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(nlp->numConstraints(), 0.1);
+  std::vector<int> rows, cols;
+  nlp->hessianPattern(rows, cols);
+  std::vector<double> values(rows.size());
+  const int points = 2 * setup.problem.intervals + 1;
+  for (auto _ : bm) {
+    nlp->hessianValues(x.data(), 1.0, lambda.data(), values.data());
+    benchmark::DoNotOptimize(values.data());
+  }
+  bm.counters["ms_per_point"] = benchmark::Counter(
+      1e-3 * points, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(LagrangianHessian)->Name("LagrangianHessian/dof55")->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -566,9 +566,10 @@ class CollocationNlp : public NlpProblem {
     }
   }
 
-  /// The Hessian of the Lagrangian. Dynamics rows: second differences of lambda^T ID(q, u, udot)
-  /// in q and u (Simbody has no second derivatives), and d (M(q) lambda) / dq for the udot x q
-  /// block (ID is linear in udot); the goals' closed forms; kinematic rows from the point and
+  /// The Hessian of the Lagrangian. Dynamics rows: central differences of the twin's exact
+  /// gradient of lambda^T ID(q, u, udot) along q and u (with finite-difference Jacobians: second
+  /// differences of lambda^T ID, and differences of M(q) lambda for the udot x q block; ID is
+  /// linear in udot); the goals' closed forms; kinematic rows from the point and
   /// angular Jacobians; the strength rows by central differences of the strength model's
   /// derivatives. The defects, periodicity and average speeds are linear at a fixed duration.
   void hessianValues(const double* x, double sigma, const double* lambda, double* v) override {
@@ -725,6 +726,10 @@ class CollocationNlp : public NlpProblem {
   /// Simbody state follows q for the mass matrix.
   void dynamicsCurvature(Workspace& w, const double* x, int p, double T, const double* lambda) {
     if (std::all_of(lambda, lambda + nf_, [](double l) { return l == 0.0; })) return;
+    if (w.derivatives) {
+      differencedExactCurvature(w, x, p, T, lambda);
+      return;
+    }
     loadPoint(w, x, p, T);
     const int n2 = 2 * nf_;
     std::vector<double> h(n2);
@@ -792,6 +797,45 @@ class CollocationNlp : public NlpProblem {
         if (a != b) w.h_qu(b, a) += value;
       }
     }
+  }
+
+  /// With the twin's exact first derivatives: central differences (step 1e-5 (1 + |v|), error
+  /// O(h^2) of an exact gradient) of the gradient of phi = lambda^T ID by the free q, u and udot,
+  /// along each free q and u.
+  void differencedExactCurvature(Workspace& w, const double* x, int p, double T,
+                                 const double* lambda) const {
+    loadVariables(w, x, p, T);
+    twin_.externalLoadsAt(w.t_s, w.loads);
+    const int n2 = 2 * nf_;
+    auto gradient = [&](Eigen::VectorXd& out) {
+      w.derivatives->compute(w.q_full, w.u_full, w.udot_full, w.loads);
+      const Eigen::MatrixXd& by_q = w.derivatives->tauByQ();
+      const Eigen::MatrixXd& by_u = w.derivatives->tauByU();
+      const Eigen::MatrixXd& mass = w.derivatives->massMatrix();
+      out.setZero(3 * nf_);
+      for (int c = 0; c < nf_; ++c) {
+        for (int r = 0; r < nf_; ++r) {
+          out[c] += lambda[r] * by_q(free_[r], free_[c]);
+          out[nf_ + c] += lambda[r] * by_u(free_[r], free_[c]);
+          out[n2 + c] += lambda[r] * mass(free_[r], free_[c]);
+        }
+      }
+    };
+    Eigen::VectorXd plus, minus;
+    Eigen::MatrixXd h(n2, n2);
+    for (int a = 0; a < n2; ++a) {
+      double& v = a < nf_ ? w.q_full[free_[a]] : w.u_full[free_[a - nf_]];
+      const double v0 = v, step = 1e-5 * (1.0 + std::abs(v0));
+      v = v0 + step;
+      gradient(plus);
+      v = v0 - step;
+      gradient(minus);
+      v = v0;
+      const Eigen::VectorXd column = (plus - minus) / (2.0 * step);
+      h.col(a) = column.head(n2);
+      if (a < nf_) w.h_udot_q.col(a) = column.tail(nf_);
+    }
+    w.h_qu += 0.5 * (h + h.transpose());
   }
 
   /// sigma x the goals' second derivatives at point p (fixed duration).

@@ -27,9 +27,10 @@ enum class DynamicsJacobian {
 struct CollocationOptions {
   IpoptOptions ipopt;
   DynamicsJacobian dynamics_jacobian = DynamicsJacobian::Exact;
-  /// Give Ipopt the Hessian of the Lagrangian (second differences of the inverse dynamics, exact
-  /// goals and kinematics) instead of its limited-memory approximation. Fixed duration only: with
-  /// a free final time makeCollocationNlp refuses it (std::invalid_argument).
+  /// Give Ipopt the Hessian of the Lagrangian (the dynamics rows' by central differences of the
+  /// twin's exact first derivatives, exact goals and kinematics) instead of its limited-memory
+  /// approximation. Fixed duration only: with a free final time makeCollocationNlp refuses it
+  /// (std::invalid_argument).
   bool exact_hessian = false;
   /// Worker threads for the per-point dynamics and their Jacobian blocks, each with its own
   /// SimTK::State; 0: one per hardware thread.
