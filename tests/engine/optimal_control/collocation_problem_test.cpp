@@ -36,6 +36,14 @@ CollocationOptions longHistory() {
   return o;
 }
 
+/// Ipopt with the Hessian of the Lagrangian (a few iterations where limited memory takes hundreds
+/// to reach full tolerance).
+CollocationOptions exactHessian() {
+  CollocationOptions o;
+  o.exact_hessian = true;
+  return o;
+}
+
 /// The default options: the dynamics Jacobian from the twin's exact derivatives.
 CollocationOptions exactDerivatives() {
   return CollocationOptions{};
@@ -407,7 +415,7 @@ TEST(CollocationProblem, WarmStartFromASolutionFileIsResampledToTheMesh) {
   warm.intervals = p.intervals * 2;
   OcpProblem fine = p;
   fine.intervals = warm.intervals;
-  const OcpSolution fine_cold = solveCollocation(arm, fine, longHistory());
+  const OcpSolution fine_cold = solveCollocation(arm, fine, exactHessian());
   ASSERT_TRUE(fine_cold.success) << fine_cold.message;
   Eigen::VectorXd x_fine(std::get<0>(guess(fine)).size());
   for (int i = 0; i < fine_cold.trajectory.numRows(); ++i)
@@ -421,7 +429,7 @@ TEST(CollocationProblem, WarmStartFromASolutionFileIsResampledToTheMesh) {
   const double resampled = angleError(std::get<0>(guess(warm)));
   const double linear = angleError(std::get<0>(guess(fine)));
   EXPECT_LT(resampled, 0.25 * linear) << resampled << " vs " << linear;
-  const OcpSolution fine_warm = solveCollocation(arm, warm, longHistory());
+  const OcpSolution fine_warm = solveCollocation(arm, warm, exactHessian());
   ASSERT_TRUE(fine_warm.success) << fine_warm.message;
   EXPECT_NEAR(fine_warm.objective, cold.objective, 0.02 * cold.objective);
 }
