@@ -378,15 +378,9 @@ void AvatarSystem::addForceElements() {
       j.damping = 2.0 * o.damping_ratio * inertia * w_damp;
       im.passive_joints.push_back(j);
       PassiveJointParameters p;
+      static_cast<PassiveJoint&>(p) = j;
       p.u_index = im.dof_u[k];
       p.sign = im.dof_sign[k];
-      p.lower = j.lower;
-      p.upper = j.upper;
-      p.neutral = j.neutral;
-      p.stop_gain = j.stop_gain;
-      p.stop_width = j.stop_width;
-      p.stiffness = j.stiffness;
-      p.damping = j.damping;
       joints.push_back(p);
     }
     SimTK::Force::Custom(im.forces, new PassiveJointForce(std::move(joints)));

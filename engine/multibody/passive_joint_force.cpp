@@ -2,25 +2,18 @@
 
 #include <cmath>
 
+#include "engine/multibody/twin_algorithms.h"
+
 namespace dhsim::engine {
 
 PassiveJointForce::PassiveJointForce(std::vector<PassiveJointParameters> joints)
     : joints_(std::move(joints)) {}
 
-double PassiveJointForce::moment(const PassiveJointParameters& p, double q, double qdot) {
-  double tau = -p.stiffness * (q - p.neutral) - p.damping * qdot;
-  const double w = p.stop_width;
-  if (q > p.upper) {
-    const double d = (q - p.upper) / w;
-    tau -= p.stop_gain * w * (std::exp(d) - 1.0 - d);
-  } else if (q < p.lower) {
-    const double d = (p.lower - q) / w;
-    tau += p.stop_gain * w * (std::exp(d) - 1.0 - d);
-  }
-  return tau;
+double PassiveJointForce::moment(const PassiveJoint& p, double q, double qdot) {
+  return twinPassiveMoment(p, q, qdot);
 }
 
-double PassiveJointForce::energy(const PassiveJointParameters& p, double q) {
+double PassiveJointForce::energy(const PassiveJoint& p, double q) {
   double e = 0.5 * p.stiffness * (q - p.neutral) * (q - p.neutral);
   const double w = p.stop_width;
   const double beyond = q > p.upper ? q - p.upper : (q < p.lower ? p.lower - q : 0.0);
