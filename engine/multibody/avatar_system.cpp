@@ -12,6 +12,7 @@
 #include "engine/multibody/ground_contact.h"
 #include "engine/multibody/joint_actuator_force.h"
 #include "engine/multibody/passive_joint_force.h"
+#include "engine/multibody/spatial_algebra.h"
 #include "models/joint_strength.h"
 
 namespace dhsim::engine {
@@ -267,8 +268,7 @@ AvatarSystem::AvatarSystem(std::shared_ptr<const models::AvatarModel> model, Con
     const Eigen::Matrix3d i_com = X.linear() * i_com_F * X.linear().transpose();
     mass[b] += mass_kg;
     first_moment[b] += mass_kg * com;
-    inertia_o[b] +=
-        i_com + mass_kg * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
+    inertia_o[b] += inertiaAboutOrigin(mass_kg, com, i_com);
     return b;
   };
   for (size_t s = 0; s < m.segments().size(); ++s) {

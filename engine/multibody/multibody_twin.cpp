@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "engine/multibody/spatial_algebra.h"
 #include "engine/multibody/twin_algorithms.h"
 
 namespace dhsim::engine {
@@ -33,9 +34,7 @@ MultibodyTwin::MultibodyTwin(const AvatarSystem& avatar)
     TwinFrame& t = frames_[frame];
     t.mass_kg += mass_kg;
     t.first_moment_F_kg_m += mass_kg * com_F;
-    t.inertia_F_kg_m2 +=
-        inertia_com_F +
-        mass_kg * (com_F.squaredNorm() * Eigen::Matrix3d::Identity() - com_F * com_F.transpose());
+    t.inertia_F_kg_m2 += inertiaAboutOrigin(mass_kg, com_F, inertia_com_F);
   };
   for (const models::Segment& s : m.segments()) lump(s.frame, s.mass_kg, s.com_m, s.inertia_kg_m2);
   for (const EquipmentItem& item : avatar.options().equipment) {

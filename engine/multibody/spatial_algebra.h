@@ -47,6 +47,14 @@ inline Eigen::Vector3d pointVelocity(const SpatialVector& a, const Eigen::Vector
   return a.head<3>().cross(x) + a.tail<3>();
 }
 
+/// The rotational inertia about a frame's origin of a body of mass m whose centre of mass is at c
+/// (m) with inertia I_c about it (frame axes): I_c + m (|c|^2 1 - c c^T).
+inline Eigen::Matrix3d inertiaAboutOrigin(double mass_kg, const Eigen::Vector3d& com_m,
+                                          const Eigen::Matrix3d& inertia_com_kg_m2) {
+  return inertia_com_kg_m2 +
+         mass_kg * (com_m.squaredNorm() * Eigen::Matrix3d::Identity() - com_m * com_m.transpose());
+}
+
 /// The spatial inertia about the ground origin of a body of mass m with first moment H = m c
 /// (c its centre of mass, m) and rotational inertia about the origin I_O (ground axes).
 inline SpatialMatrix spatialInertia(double mass_kg, const Eigen::Vector3d& first_moment_kg_m,
