@@ -214,34 +214,25 @@ StrengthCurve::StrengthCurve(std::string label, double peak_Nm, double peak_angl
 }
 
 double StrengthCurve::angleFactor(double theta, double* d_dtheta) const {
-  const double x = width_ * (theta - peak_angle_rad_);
-  if (std::abs(x) >= cutoff_) {
-    if (d_dtheta) *d_dtheta = 0.0;
-    return angle_floor_;
+  if (d_dtheta) {
+    const double x = width_ * (theta - peak_angle_rad_);
+    *d_dtheta = std::abs(x) >= cutoff_ ? 0.0 : -width_ * std::sin(x);
   }
-  if (d_dtheta) *d_dtheta = -width_ * std::sin(x);
-  return std::cos(x);
+  return angleFactorAt(theta);
 }
 
 double StrengthCurve::velocityFactor(double omega, double* d_domega) const {
-  if (omega >= 0.0) {
-    if (omega >= concentric_zero_) {
-      if (d_domega) *d_domega = 0.0;
-      return 0.0;
+  if (d_domega) {
+    const double w = std::abs(omega);
+    if (omega >= 0.0 ? w >= concentric_zero_ : w >= eccentric_hold_speed_) {
+      *d_domega = 0.0;
+    } else {
+      const double den = a_ + d_ * w, slope = a_ * (b_ - d_) / (den * den);
+      // Eccentric: d/domega of (1 + c6 w) f(w) with w = -omega.
+      *d_domega = omega >= 0.0 ? slope : -(c6_ * (a_ + b_ * w) / den + (1.0 + c6_ * w) * slope);
     }
-    const double den = a_ + d_ * omega;
-    if (d_domega) *d_domega = a_ * (b_ - d_) / (den * den);
-    return (a_ + b_ * omega) / den;
   }
-  const double w = -omega;
-  if (w >= eccentric_hold_speed_) {
-    if (d_domega) *d_domega = 0.0;
-    return eccentric_hold_factor_;
-  }
-  const double den = a_ + d_ * w;
-  const double f = (a_ + b_ * w) / den;
-  if (d_domega) *d_domega = -(c6_ * f + (1.0 + c6_ * w) * a_ * (b_ - d_) / (den * den));
-  return (1.0 + c6_ * w) * f;
+  return velocityFactorAt(omega);
 }
 
 double StrengthCurve::capacity(double theta, double omega, double* d_dtheta,

@@ -16,6 +16,7 @@
 // header documents the format, the sources and the guards on Anderson's extrapolation).
 
 #include <Eigen/Core>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +24,12 @@
 #include "models/avatar_model.h"
 
 namespace dhsim::models {
+
+/// The double value of a scalar, for the branches of code templated on it (the twin's dual
+/// numbers provide their own overload, found by argument-dependent lookup).
+inline double scalarValue(double x) {
+  return x;
+}
 
 /// A malformed strength file or one that does not fit the model. what() names the file, the entry
 /// and the value.
@@ -94,13 +101,24 @@ class StrengthCurve {
   double eccentricHoldSpeed_rad_s() const { return eccentric_hold_speed_; }
   double eccentricHoldFactor() const { return eccentric_hold_factor_; }
 
-  /// a(theta) in [floor, 1]; *d_dtheta (1/rad) if non-null.
-  double angleFactor(double theta_rad, double* d_dtheta = nullptr) const;
+  /// a(theta) in [floor, 1], for any scalar type T (double, or dual numbers for derivatives).
+  template <class T>
+  T angleFactorAt(const T& theta_rad) const;
   /// v(omega) >= 0: Anderson's factor concentric, 0 beyond maxConcentricSpeed; eccentric,
   /// Anderson's factor up to the lengthening speed where it peaks, held at that peak beyond.
-  /// *d_domega (s/rad) if non-null.
+  template <class T>
+  T velocityFactorAt(const T& omega_rad_s) const;
+  /// T(theta, omega) = peak a(theta) v(omega), N m.
+  template <class T>
+  T capacityAt(const T& theta_rad, const T& omega_rad_s) const {
+    return T(peak_Nm_) * angleFactorAt(theta_rad) * velocityFactorAt(omega_rad_s);
+  }
+
+  /// a(theta); its analytic derivative *d_dtheta (1/rad) if non-null.
+  double angleFactor(double theta_rad, double* d_dtheta = nullptr) const;
+  /// v(omega); its analytic derivative *d_domega (s/rad) if non-null.
   double velocityFactor(double omega_rad_s, double* d_domega = nullptr) const;
-  /// T(theta, omega), N m; partial derivatives (N m/rad, N m s/rad) if non-null.
+  /// T(theta, omega), N m; analytic partial derivatives (N m/rad, N m s/rad) if non-null.
   double capacity(double theta_rad, double omega_rad_s, double* d_dtheta = nullptr,
                   double* d_domega = nullptr) const;
 
@@ -112,6 +130,26 @@ class StrengthCurve {
   double a_ = 0.0, b_ = 0.0, d_ = 0.0;  ///< 2 C4 C5, C5 - 3 C4, 2 C5 - 4 C4
   double concentric_zero_ = 0.0, eccentric_hold_speed_ = 0.0, eccentric_hold_factor_ = 1.0;
 };
+
+template <class T>
+T StrengthCurve::angleFactorAt(const T& theta_rad) const {
+  using std::cos;
+  const T x = T(width_) * (theta_rad - T(peak_angle_rad_));
+  if (std::abs(scalarValue(x)) >= cutoff_) return T(angle_floor_);
+  return cos(x);
+}
+
+template <class T>
+T StrengthCurve::velocityFactorAt(const T& omega_rad_s) const {
+  const double omega = scalarValue(omega_rad_s);
+  if (omega >= 0.0) {
+    if (omega >= concentric_zero_) return T(0.0);
+    return (T(a_) + T(b_) * omega_rad_s) / (T(a_) + T(d_) * omega_rad_s);
+  }
+  const T w = -omega_rad_s;
+  if (-omega >= eccentric_hold_speed_) return T(eccentric_hold_factor_);
+  return (T(1.0) + T(c6_) * w) * (T(a_) + T(b_) * w) / (T(a_) + T(d_) * w);
+}
 
 /// Path of the built-in strength file (models/data/joint_strength.yaml).
 std::string builtinJointStrengthPath();
@@ -139,6 +177,19 @@ class JointStrength {
   /// Curve of the positive / negative direction; throws std::invalid_argument for a global DOF.
   const StrengthCurve& positiveCurve(int dof) const;
   const StrengthCurve& negativeCurve(int dof) const;
+
+  /// tau_min(q, u) <= 0 and tau_max(q, u) >= 0 (N m) of one DOF at joint angle q (rad) and
+  /// speed u (rad/s), for any scalar type T; 0 for global DOFs. No bounds check on `dof`.
+  template <class T>
+  void limitsAt(int dof, const T& q, const T& u, T& tau_min, T& tau_max) const {
+    const Dof& d = dofs_[dof];
+    if (!d.actuated) {
+      tau_min = tau_max = T(0.0);
+      return;
+    }
+    tau_max = T(d.scale) * d.positive.capacityAt(q, u);
+    tau_min = T(-d.scale) * d.negative.capacityAt(q, T(-u));
+  }
 
   /// tau_max(q, u) >= 0 (N m) at joint angle q (rad) and speed u (rad/s); 0 for global DOFs.
   double maxTorque(int dof, double q, double u) const;

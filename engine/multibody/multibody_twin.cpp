@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "engine/multibody/dual.h"
 #include "engine/multibody/spatial_algebra.h"
 #include "engine/multibody/twin_algorithms.h"
 
@@ -13,7 +14,8 @@ MultibodyTwin::MultibodyTwin(const AvatarSystem& avatar)
       passive_(avatar.passiveJoints()),
       spheres_(avatar.contactSpheres()),
       gravity_(avatar.options().gravity ? kStandardGravity_m_s2 : 0.0),
-      external_loads_(avatar.externalLoads()) {
+      external_loads_(avatar.externalLoads()),
+      strength_(avatar.hasStrengthLimits() ? &avatar.strength() : nullptr) {
   const models::AvatarModel& m = *model_;
   frames_.resize(m.frames().size());
   for (size_t f = 0; f < m.frames().size(); ++f) {
@@ -58,6 +60,29 @@ MultibodyTwin::MultibodyTwin(const AvatarSystem& avatar)
     if (std::find(contact_groups_.begin(), contact_groups_.end(), s.group) == contact_groups_.end())
       contact_groups_.push_back(s.group);
   }
+}
+
+const models::JointStrength& MultibodyTwin::strength() const {
+  if (!strength_)
+    throw std::logic_error(
+        "MultibodyTwin::strength: the avatar's actuators have no strength model");
+  return *strength_;
+}
+
+MultibodyTwin::StrengthLimits MultibodyTwin::strengthLimits(int dof, double q, double u) const {
+  if (dof < 0 || dof >= numDofs())
+    throw std::out_of_range("MultibodyTwin::strengthLimits: no DOF " + std::to_string(dof));
+  using D = Dual<2>;
+  D tau_min, tau_max;
+  strength().limitsAt(dof, D::variable(q, 0), D::variable(u, 1), tau_min, tau_max);
+  StrengthLimits out;
+  out.tau_min = tau_min.v;
+  out.tau_max = tau_max.v;
+  out.dmin_dq = tau_min.d[0];
+  out.dmin_du = tau_min.d[1];
+  out.dmax_dq = tau_max.d[0];
+  out.dmax_du = tau_max.d[1];
+  return out;
 }
 
 std::vector<TwinPointLoad> MultibodyTwin::externalLoadsAt(double t_s) const {

@@ -74,6 +74,17 @@ class MultibodyTwin {
   /// The same into `loads` (no allocation once it has held them).
   void externalLoadsAt(double t_s, std::vector<TwinPointLoad>& loads) const;
   bool hasExternalLoads() const { return !external_loads_.empty(); }
+  /// The AvatarSystem's strength model (its per-DOF scales as they are at each call), if the
+  /// actuators are strength-limited.
+  bool hasStrength() const { return strength_ != nullptr; }
+  const models::JointStrength& strength() const;
+  /// Dynamic strength of one DOF at q (rad or m) and u (rad/s or m/s), N m, and its exact partial
+  /// derivatives (dual numbers over JointStrength::limitsAt).
+  struct StrengthLimits {
+    double tau_min = 0.0, tau_max = 0.0;
+    double dmin_dq = 0.0, dmin_du = 0.0, dmax_dq = 0.0, dmax_du = 0.0;
+  };
+  StrengthLimits strengthLimits(int dof, double q, double u) const;
 
   // -- double-precision queries (allocating; the hot paths use twin_algorithms.h) ---------------
   /// Position of a named point in ground at posture q (DH order), m.
@@ -98,6 +109,7 @@ class MultibodyTwin {
   TwinContactParameters contact_;
   double gravity_ = 0.0;
   std::vector<ExternalLoad> external_loads_;
+  const models::JointStrength* strength_ = nullptr;
   std::vector<int> external_load_points_;
 };
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "engine/multibody/multibody_twin.h"
+#include "models/joint_strength.h"
 
 namespace dhsim::engine {
 
@@ -30,10 +31,7 @@ using TwinVec3 = Eigen::Matrix<T, 3, 1>;
 template <class T>
 using TwinMat3 = Eigen::Matrix<T, 3, 3>;
 
-/// The double value of a scalar (for branches: which side of a joint stop, which friction law).
-inline double scalarValue(double x) {
-  return x;
-}
+using models::scalarValue;
 
 /// Per-frame quantities of one evaluation, ground axes. One per thread.
 template <class T>

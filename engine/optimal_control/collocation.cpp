@@ -428,8 +428,9 @@ class CollocationNlp : public NlpProblem {
     for (int p = 0; p < points_ && !strength_dofs_.empty(); ++p) {
       for (int i : strength_dofs_) {
         const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)], tau = x[var(p, kTau, i)];
-        g[row++] = tau - avatar_.strength().maxTorque(free_[i], q, u);
-        g[row++] = avatar_.strength().minTorque(free_[i], q, u) - tau;
+        const MultibodyTwin::StrengthLimits s = twin_.strengthLimits(free_[i], q, u);
+        g[row++] = tau - s.tau_max;
+        g[row++] = s.tau_min - tau;
       }
     }
     for (const Bound& b : bounds_) {
@@ -510,15 +511,13 @@ class CollocationNlp : public NlpProblem {
     }
     for (int p = 0; p < points_ && !strength_dofs_.empty(); ++p) {
       for (int i : strength_dofs_) {
-        const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)];
-        double dq = 0.0, du = 0.0;
-        avatar_.strength().maxTorqueDerivatives(free_[i], q, u, dq, du);
-        *out++ = -dq;
-        *out++ = -du;
+        const MultibodyTwin::StrengthLimits s =
+            twin_.strengthLimits(free_[i], x[var(p, kQ, i)], x[var(p, kU, i)]);
+        *out++ = -s.dmax_dq;
+        *out++ = -s.dmax_du;
         *out++ = 1.0;
-        avatar_.strength().minTorqueDerivatives(free_[i], q, u, dq, du);
-        *out++ = dq;
-        *out++ = du;
+        *out++ = s.dmin_dq;
+        *out++ = s.dmin_du;
         *out++ = -1.0;
       }
     }
@@ -570,7 +569,7 @@ class CollocationNlp : public NlpProblem {
   /// gradient of lambda^T ID(q, u, udot) along q and u (with finite-difference Jacobians: second
   /// differences of lambda^T ID, and differences of M(q) lambda for the udot x q block; ID is
   /// linear in udot); the goals' closed forms; kinematic rows from the point and
-  /// angular Jacobians; the strength rows by central differences of the strength model's
+  /// angular Jacobians; the strength rows by central differences of the twin's exact strength
   /// derivatives. The defects, periodicity and average speeds are linear at a fixed duration.
   void hessianValues(const double* x, double sigma, const double* lambda, double* v) override {
     const double T = duration(x);
@@ -948,11 +947,9 @@ class CollocationNlp : public NlpProblem {
       const double hq = 1e-6 * (1.0 + std::abs(q)), hu = 1e-6 * (1.0 + std::abs(u));
       // Second derivatives of l_min tau_min - l_max tau_max by central differences.
       auto gradient = [&](double qq, double uu, double& g_q, double& g_u) {
-        double dq_max = 0.0, du_max = 0.0, dq_min = 0.0, du_min = 0.0;
-        avatar_.strength().maxTorqueDerivatives(free_[i], qq, uu, dq_max, du_max);
-        avatar_.strength().minTorqueDerivatives(free_[i], qq, uu, dq_min, du_min);
-        g_q = l_min * dq_min - l_max * dq_max;
-        g_u = l_min * du_min - l_max * du_max;
+        const MultibodyTwin::StrengthLimits limits = twin_.strengthLimits(free_[i], qq, uu);
+        g_q = l_min * limits.dmin_dq - l_max * limits.dmax_dq;
+        g_u = l_min * limits.dmin_du - l_max * limits.dmax_du;
       };
       double gq_p, gu_p, gq_m, gu_m, gq_up, gu_up, gq_um, gu_um;
       gradient(q + hq, u, gq_p, gu_p);

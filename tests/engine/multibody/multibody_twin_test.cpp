@@ -3,7 +3,8 @@
 // within the joint limits with the lowest sphere pressed into the floor and every sphere sliding:
 // inverse dynamics, contact loads, point positions and Jacobians equal to Simbody's; the exact
 // derivatives of inverse dynamics equal to central differences of Simbody's inverse dynamics,
-// entry by entry.
+// entry by entry; the dynamic strength surfaces equal to Simbody's actuator limits, and their
+// derivatives to central differences of those.
 
 #include <gtest/gtest.h>
 
@@ -196,6 +197,85 @@ TEST_P(MultibodyTwinTest, DerivativesEqualCentralDifferencesOfSimbody) {
                              where + ": M, dual numbers vs analytic");
     if (::testing::Test::HasFailure()) return;
   }
+}
+
+TEST_P(MultibodyTwinTest, StrengthLimitsEqualSimbodyActuatorsAndTheirDifferences) {
+  AvatarSystemOptions o;
+  o.actuators = true;
+  AvatarSystem avatar(test::builtinAvatar(GetParam()), Conversion::Merged, o);
+  const models::AvatarModel& m = avatar.model();
+  const int n = m.numDofs();
+  const int knee = m.dofIndex("knee_flexion_r"), elbow = m.dofIndex("elbow_flexion_l");
+  avatar.updStrength().setScale(knee, 0.6);  // a fatigued knee: the twin sees the scale as set
+  const MultibodyTwin twin(avatar);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
+  SimTK::State state = avatar.makeState();
+  auto limitsAt = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& u) {
+    avatar.setQ(state, q);
+    avatar.setU(state, u);
+    avatar.system().realize(state, SimTK::Stage::Velocity);
+    return avatar.actuatorTorques(state);
+  };
+  int eccentric = 0, concentric = 0, on_floor = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::VectorXd q = m.neutralPosture(), u(n);
+    for (int k = 0; k < n; ++k) {
+      const models::DhFrame& f = m.dof(k);
+      if (!avatar.isGlobalDof(k)) q[k] = f.lower + unit(rng) * (f.upper - f.lower);
+      u[k] = 4.0 * sym(rng);  // rad/s: concentric, eccentric and beyond the held speeds
+    }
+    const AvatarSystem::ActuatorTorques simbody = limitsAt(q, u);
+    const double h = 1e-6;
+    for (int k = 0; k < n; ++k) {
+      const std::string where = "state " + std::to_string(trial) + ", " + m.dof(k).name;
+      const MultibodyTwin::StrengthLimits s = twin.strengthLimits(k, q[k], u[k]);
+      const double scale = std::max(1.0, std::abs(simbody.max[k]) + std::abs(simbody.min[k]));
+      EXPECT_NEAR(s.tau_max, simbody.max[k], 1e-12 * scale) << where;
+      EXPECT_NEAR(s.tau_min, simbody.min[k], 1e-12 * scale) << where;
+      // Central differences of Simbody's actuator limits: each limit depends on its own DOF only.
+      Eigen::VectorXd q_plus = q, q_minus = q, u_plus = u, u_minus = u;
+      q_plus[k] += h;
+      q_minus[k] -= h;
+      u_plus[k] += h;
+      u_minus[k] -= h;
+      const AvatarSystem::ActuatorTorques qp = limitsAt(q_plus, u), qm = limitsAt(q_minus, u);
+      const AvatarSystem::ActuatorTorques up = limitsAt(q, u_plus), um = limitsAt(q, u_minus);
+      const double absolute = 1e-6 * scale, relative = 1e-6;
+      auto expectSlope = [&](double exact, double numeric, const char* what) {
+        EXPECT_NEAR(exact, numeric, absolute + relative * std::abs(numeric))
+            << where << ": " << what;
+      };
+      expectSlope(s.dmax_dq, (qp.max[k] - qm.max[k]) / (2 * h), "d tau_max / d q");
+      expectSlope(s.dmax_du, (up.max[k] - um.max[k]) / (2 * h), "d tau_max / d u");
+      expectSlope(s.dmin_dq, (qp.min[k] - qm.min[k]) / (2 * h), "d tau_min / d q");
+      expectSlope(s.dmin_du, (up.min[k] - um.min[k]) / (2 * h), "d tau_min / d u");
+      // The strength model's own analytic derivatives agree to roundoff.
+      if (!avatar.isGlobalDof(k)) {
+        double dq = 0.0, du = 0.0;
+        avatar.strength().maxTorqueDerivatives(k, q[k], u[k], dq, du);
+        EXPECT_NEAR(s.dmax_dq, dq, 1e-12 * scale) << where;
+        EXPECT_NEAR(s.dmax_du, du, 1e-12 * scale) << where;
+        avatar.strength().minTorqueDerivatives(k, q[k], u[k], dq, du);
+        EXPECT_NEAR(s.dmin_dq, dq, 1e-12 * scale) << where;
+        EXPECT_NEAR(s.dmin_du, du, 1e-12 * scale) << where;
+        eccentric += u[k] < 0.0 && s.dmax_du != 0.0;
+        concentric += u[k] > 0.0 && s.dmax_du != 0.0;
+        on_floor += s.dmax_dq == 0.0;
+      }
+    }
+    if (::testing::Test::HasFailure()) return;
+  }
+  // The states reached every branch: both velocity laws and the angle floor.
+  EXPECT_GT(eccentric, 100);
+  EXPECT_GT(concentric, 100);
+  EXPECT_GT(on_floor, 10);
+  // A scale changed after the twin was built (fatigue between solves) is seen too.
+  avatar.updStrength().setScale(elbow, 0.8);
+  const double peak = avatar.strength().positiveCurve(elbow).capacity(0.5, 0.0);
+  EXPECT_NEAR(twin.strengthLimits(elbow, 0.5, 0.0).tau_max, 0.8 * peak, 1e-12 * peak);
+  EXPECT_NEAR(twin.strengthLimits(knee, 0.5, 0.0).tau_max,
+              0.6 * avatar.strength().positiveCurve(knee).capacity(0.5, 0.0), 1e-12 * peak);
 }
 
 TEST(DualInverseDynamicsDerivatives, ColumnsAreTheNamedDofs) {
