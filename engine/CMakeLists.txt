@@ -12,6 +12,16 @@ add_library(dhsim_engine
   simulation/trajectory.cpp
   simulation/trajectory_io.cpp
   optimal_control/collocation.cpp
+  optimal_control/goals/collocation_goal.cpp
+  optimal_control/goals/discomfort_goal.cpp
+  optimal_control/goals/effort_goal.cpp
+  optimal_control/goals/integral_goal.cpp
+  optimal_control/goals/joint_displacement_goal.cpp
+  optimal_control/goals/joint_tracking_goal.cpp
+  optimal_control/goals/metabolic_goal.cpp
+  optimal_control/goals/point_tracking_goal.cpp
+  optimal_control/goals/residual_goal.cpp
+  optimal_control/goals/torque_rate_goal.cpp
   optimal_control/hermite_simpson_transcription.cpp
   optimal_control/ipopt_solver.cpp
   optimal_control/trapezoidal_transcription.cpp

@@ -15,6 +15,17 @@
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"
 #include "engine/multibody/twin_algorithms.h"
+#include "engine/optimal_control/collocation_layout.h"
+#include "engine/optimal_control/goals/collocation_goal.h"
+#include "engine/optimal_control/goals/discomfort_goal.h"
+#include "engine/optimal_control/goals/effort_goal.h"
+#include "engine/optimal_control/goals/final_time_goal.h"
+#include "engine/optimal_control/goals/joint_displacement_goal.h"
+#include "engine/optimal_control/goals/joint_tracking_goal.h"
+#include "engine/optimal_control/goals/metabolic_goal.h"
+#include "engine/optimal_control/goals/point_tracking_goal.h"
+#include "engine/optimal_control/goals/residual_goal.h"
+#include "engine/optimal_control/goals/torque_rate_goal.h"
 #include "engine/optimal_control/transcription.h"
 #include "engine/posture/human_performance_measures.h"
 #include "models/joint_strength.h"
@@ -22,8 +33,10 @@
 namespace dhsim::engine {
 namespace {
 
-constexpr int kQ = 0, kU = 1, kUDot = 2, kTau = 3;
+constexpr int kQ = CollocationLayout::kQ, kU = CollocationLayout::kU,
+              kUDot = CollocationLayout::kUDot, kTau = CollocationLayout::kTau;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+using L = CollocationLayout;
 
 int kindOf(PointQuantity q) {
   return q == PointQuantity::Q ? kQ : (q == PointQuantity::U ? kU : kUDot);
@@ -40,10 +53,7 @@ struct Workspace {
   double t_s = 0.0;  ///< the loaded point's time
   std::vector<double> base, plus, minus, d_dT;
   Eigen::MatrixXd block_q, block_u, mass;
-  /// One point's Hessian block: (q, u) x (q, u) symmetric, udot x q, and per DOF (tau, u) and
-  /// (tau, tau).
-  Eigen::MatrixXd h_qu, h_udot_q;
-  Eigen::VectorXd h_tau_u, h_tau_tau;
+  PointHessian hessian;  ///< one point's block of the Hessian of the Lagrangian
 };
 
 /// The collocation NLP. Variables: q, u, udot, tau of the free DOFs at every collocation point (4
@@ -100,14 +110,18 @@ class CollocationNlp : public NlpProblem {
     points_ = p_.intervals * ppi_ + 1;
     const double unit_h = 1.0 / p_.intervals;  // the mesh of a motion of unit duration
     const std::vector<double> unit_weights = transcription_->quadratureWeights(unit_h);
-    unit_weight_.assign(points_, 0.0);
+    layout_.unit_weight.assign(points_, 0.0);
     for (int k = 0; k < p_.intervals; ++k) {
-      for (int j = 0; j <= ppi_; ++j) unit_weight_[k * ppi_ + j] += unit_weights[j];
+      for (int j = 0; j <= ppi_; ++j) layout_.unit_weight[k * ppi_ + j] += unit_weights[j];
     }
     const std::vector<double> offsets = transcription_->pointOffsets(unit_h);
     for (int q = 0; q < points_; ++q) {
-      fraction_.push_back(q == points_ - 1 ? 1.0 : (q / ppi_) * unit_h + offsets[q % ppi_]);
+      layout_.fraction.push_back(q == points_ - 1 ? 1.0 : (q / ppi_) * unit_h + offsets[q % ppi_]);
     }
+    layout_.num_free = nf_;
+    layout_.num_points = points_;
+    layout_.free_time = free_time_;
+    layout_.fixed_duration_s = p_.duration_s;
 
     is_global_.resize(nf_);
     for (int i = 0; i < nf_; ++i) is_global_[i] = avatar.isGlobalDof(free_[i]);
@@ -158,6 +172,7 @@ class CollocationNlp : public NlpProblem {
       throw std::invalid_argument(
           "OcpProblem.joint_reference has no q/<dof> column of a free DOF to track");
     }
+    makeGoals();
     dynamics_time_column_ = free_time_ && avatar.hasExternalLoads();
 
     const int threads = options.threads > 0
@@ -181,10 +196,7 @@ class CollocationNlp : public NlpProblem {
       w.d_dT.resize(nf_);
       w.block_q.resize(nf_, nf_);
       w.block_u.resize(nf_, nf_);
-      w.h_qu.resize(2 * nf_, 2 * nf_);
-      w.h_udot_q.resize(nf_, nf_);
-      w.h_tau_u.resize(nf_);
-      w.h_tau_tau.resize(nf_);
+      w.hessian.resize(nf_);
     }
     cached_residual_.resize(static_cast<size_t>(points_) * nf_);
     buildPattern();
@@ -272,7 +284,7 @@ class CollocationNlp : public NlpProblem {
         for (int kind = 0; kind < 4; ++kind) column[kind] = guess.findColumn(kinds[kind] + name);
       }
       for (int p = 0; p < points_; ++p) {
-        const double s = fraction_[p];
+        const double s = layout_.fraction[p];
         x[var(p, kQ, i)] = q0 + s * (q1 - q0);
         x[var(p, kU, i)] = (q1 - q0) / T;
         for (int kind = 0; kind < 4; ++kind) {
@@ -292,98 +304,23 @@ class CollocationNlp : public NlpProblem {
 
   /// Each goal's value at x (weights included).
   std::map<std::string, double> goals(const double* x) {
-    const double T = duration(x);
     std::map<std::string, double> g;
-    double effort = 0.0, residual = 0.0, metabolic = 0.0, displacement = 0.0, discomfort = 0.0;
-    double tracking = 0.0, rate = 0.0;
-    const double e2 = p_.smooth_abs_epsilon * p_.smooth_abs_epsilon;
-    for (int p = 0; p < points_; ++p) {
-      const double w = T * unit_weight_[p];
-      double power = p_.basal_rate_W;
-      for (int i = 0; i < nf_; ++i) {
-        const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)], tau = x[var(p, kTau, i)];
-        if (is_global_[i]) {
-          residual += w * tau * tau;
-          continue;
-        }
-        effort += w * (tau / scale_[i]) * (tau / scale_[i]);
-        power += std::sqrt(tau * tau * u * u + e2) + heat_[i] * std::sqrt(tau * tau + e2);
-        displacement += w * jointDisplacementTerm(q, neutral_[i], 1.0, nullptr);
-        if (has_range_[i]) discomfort += w * discomfortTerm(q, range_[i], gamma_[i], nullptr);
-        if (reference_column_[i] >= 0) {
-          const double e = q - p_.joint_reference.valueAt(reference_column_[i], fraction_[p] * T);
-          tracking += w * e * e;
-        }
-      }
-      metabolic += w * power;
-      if (p + 1 < points_) {
-        const double dt = T * (fraction_[p + 1] - fraction_[p]);
-        for (int i = 0; i < nf_; ++i) {
-          const double d = (x[var(p + 1, kTau, i)] - x[var(p, kTau, i)]) / scale_[i];
-          rate += d * d / dt;
-        }
-      }
-    }
-    g["effort"] = p_.effort_weight * effort;
-    g["residual"] = p_.residual_weight * residual;
-    g["metabolic"] = p_.metabolic_weight * metabolic;
-    g["displacement"] = p_.displacement_weight * displacement;
-    g["discomfort"] = p_.discomfort_weight * discomfort;
-    g["joint_tracking"] = p_.joint_tracking_weight * tracking;
-    g["torque_rate"] = p_.torque_rate_weight * rate;
-    g["final_time"] = p_.final_time_weight * T;
-    g["point_tracking"] = pointTrackingGoal(x, nullptr);
+    WorkspaceKinematics kinematics(*this, workspaces_[0], x);
+    const KinematicsAt at = [&](int p) -> PointKinematics& { return kinematics.at(p); };
+    for (const auto& goal : goals_)
+      g[goal->name()] = goal->weight() != 0.0 ? goal->value(x, at) : 0.0;
     return g;
   }
 
   void objectiveGradient(const double* x, double* grad) override {
     std::fill(grad, grad + numVariables(), 0.0);
-    const double T = duration(x);
-    const double e2 = p_.smooth_abs_epsilon * p_.smooth_abs_epsilon;
-    for (int p = 0; p < points_; ++p) {
-      const double w = T * unit_weight_[p];
-      for (int i = 0; i < nf_; ++i) {
-        const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)], tau = x[var(p, kTau, i)];
-        double& g_q = grad[var(p, kQ, i)];
-        double& g_u = grad[var(p, kU, i)];
-        double& g_tau = grad[var(p, kTau, i)];
-        if (is_global_[i]) {
-          g_tau += 2.0 * p_.residual_weight * w * tau;
-          continue;
-        }
-        g_tau += 2.0 * p_.effort_weight * w * tau / (scale_[i] * scale_[i]);
-        if (p_.metabolic_weight != 0.0) {
-          const double wm = p_.metabolic_weight * w;
-          const double power = std::sqrt(tau * tau * u * u + e2);
-          const double torque = std::sqrt(tau * tau + e2);
-          g_tau += wm * (tau * u * u / power + heat_[i] * tau / torque);
-          g_u += wm * tau * tau * u / power;
-        }
-        double d = 0.0;
-        if (p_.displacement_weight != 0.0) {
-          jointDisplacementTerm(q, neutral_[i], 1.0, &d);
-          g_q += p_.displacement_weight * w * d;
-        }
-        if (p_.discomfort_weight != 0.0 && has_range_[i]) {
-          discomfortTerm(q, range_[i], gamma_[i], &d);
-          g_q += p_.discomfort_weight * w * d;
-        }
-        if (p_.joint_tracking_weight != 0.0 && reference_column_[i] >= 0) {
-          const double e = q - p_.joint_reference.valueAt(reference_column_[i], fraction_[p] * T);
-          g_q += 2.0 * p_.joint_tracking_weight * w * e;
-        }
-      }
-      if (p_.torque_rate_weight != 0.0 && p + 1 < points_) {
-        const double dt = T * (fraction_[p + 1] - fraction_[p]);
-        for (int i = 0; i < nf_; ++i) {
-          const double d = (x[var(p + 1, kTau, i)] - x[var(p, kTau, i)]) / (scale_[i] * scale_[i]);
-          grad[var(p + 1, kTau, i)] += 2.0 * p_.torque_rate_weight * d / dt;
-          grad[var(p, kTau, i)] -= 2.0 * p_.torque_rate_weight * d / dt;
-        }
-      }
+    WorkspaceKinematics kinematics(*this, workspaces_[0], x);
+    const KinematicsAt at = [&](int p) -> PointKinematics& { return kinematics.at(p); };
+    for (const auto& goal : goals_) {
+      if (goal->weight() != 0.0) goal->addGradient(x, at, grad);
     }
-    pointTrackingGoal(x, grad);
     if (free_time_) {  // the duration enters every term: central differences
+      const double T = duration(x);
       std::vector<double>& xp = x_perturbed_;
       xp.assign(x, x + numVariables());
       const double step = 1e-6 * (1.0 + T);
@@ -418,7 +355,7 @@ class CollocationNlp : public NlpProblem {
     for (const Target& t : targets_) {
       loadPoint(w, x, t.collocation_point, T);
       const Eigen::Vector3d e = avatar_.pointPosition(w.state, t.point) -
-                                targetPosition(t, fraction_[t.collocation_point] * T);
+                                targetPosition(t, layout_.fraction[t.collocation_point] * T);
       if (t.tolerance > 0.0) {
         g[row++] = e.squaredNorm() / (t.tolerance * t.tolerance);
       } else {
@@ -489,13 +426,13 @@ class CollocationNlp : public NlpProblem {
     for (const Target& t : targets_) {
       loadPoint(w, x, t.collocation_point, T);
       const Eigen::MatrixXd jac = avatar_.pointJacobian(w.state, t.point)(Eigen::all, free_);
-      const double time = fraction_[t.collocation_point] * T;
+      const double time = layout_.fraction[t.collocation_point] * T;
       const Eigen::Vector3d e = avatar_.pointPosition(w.state, t.point) - targetPosition(t, time);
       Eigen::Vector3d de_dT = Eigen::Vector3d::Zero();
       if (free_time_) {
         const double dt = 1e-6 * (1.0 + time);
         de_dT = -(targetPosition(t, time + dt) - targetPosition(t, time - dt)) / (2.0 * dt) *
-                fraction_[t.collocation_point];
+                layout_.fraction[t.collocation_point];
       }
       if (t.tolerance > 0.0) {
         const double s = 2.0 / (t.tolerance * t.tolerance);
@@ -559,7 +496,7 @@ class CollocationNlp : public NlpProblem {
       for (int i = 0; i < nf_; ++i) add(var(p, kTau, i), var(p, kU, i));
       for (int i = 0; i < nf_; ++i) add(var(p, kTau, i), var(p, kTau, i));
     }
-    if (p_.torque_rate_weight != 0.0) {
+    if (neighbour_goal_) {
       for (int p = 0; p + 1 < points_; ++p)
         for (int i = 0; i < nf_; ++i) add(var(p + 1, kTau, i), var(p, kTau, i));
     }
@@ -575,29 +512,27 @@ class CollocationNlp : public NlpProblem {
     const double T = duration(x);
     const int block = hessianBlockSize();
     forEachPoint([&](int p, Workspace& w) {
-      w.h_qu.setZero();
-      w.h_udot_q.setZero();
-      w.h_tau_u.setZero();
-      w.h_tau_tau.setZero();
+      w.hessian.setZero();
       dynamicsCurvature(w, x, p, T, lambda + static_cast<size_t>(p) * nf_);
-      goalCurvature(w, x, p, T, sigma);
-      kinematicCurvature(w, x, p, T, sigma, lambda);
+      WorkspaceKinematics kinematics(*this, w, x);
+      for (const auto& goal : goals_) {
+        if (goal->weight() != 0.0) goal->addPointHessian(x, p, sigma, kinematics.at(p), w.hessian);
+      }
+      kinematicCurvature(w, x, p, T, lambda);
       strengthCurvature(w, x, p, lambda);
       double* out = v + static_cast<size_t>(p) * block;
       for (int a = 0; a < 2 * nf_; ++a)
-        for (int b = 0; b <= a; ++b) *out++ = w.h_qu(a, b);
+        for (int b = 0; b <= a; ++b) *out++ = w.hessian.qu(a, b);
       for (int j = 0; j < nf_; ++j)
-        for (int i = 0; i < nf_; ++i) *out++ = w.h_udot_q(j, i);
-      for (int i = 0; i < nf_; ++i) *out++ = w.h_tau_u[i];
-      for (int i = 0; i < nf_; ++i) *out++ = w.h_tau_tau[i];
+        for (int i = 0; i < nf_; ++i) *out++ = w.hessian.udot_q(j, i);
+      for (int i = 0; i < nf_; ++i) *out++ = w.hessian.tau_u[i];
+      for (int i = 0; i < nf_; ++i) *out++ = w.hessian.tau_tau[i];
     });
-    if (p_.torque_rate_weight != 0.0) {
+    if (neighbour_goal_) {
       double* out = v + static_cast<size_t>(points_) * block;
-      for (int p = 0; p + 1 < points_; ++p) {
-        const double dt = T * (fraction_[p + 1] - fraction_[p]);
+      for (int p = 0; p + 1 < points_; ++p)
         for (int i = 0; i < nf_; ++i)
-          *out++ = -2.0 * sigma * p_.torque_rate_weight / (scale_[i] * scale_[i] * dt);
-      }
+          *out++ = neighbour_goal_->neighbourTorqueHessian(x, p, i, sigma);
     }
   }
 
@@ -609,11 +544,12 @@ class CollocationNlp : public NlpProblem {
     }
     Trajectory t(cols);
     const double T = duration(x.data());
-    for (int p = 0; p < points_; ++p) t.append(fraction_[p] * T, x.segment(p * 4 * nf_, 4 * nf_));
+    for (int p = 0; p < points_; ++p)
+      t.append(layout_.fraction[p] * T, x.segment(p * 4 * nf_, 4 * nf_));
     return t;
   }
 
-  double duration(const double* x) const { return free_time_ ? x[timeVariable()] : p_.duration_s; }
+  double duration(const double* x) const { return layout_.duration_s(x); }
 
   double maxDynamicsDefect(const Eigen::VectorXd& x, int& worst_point, int& worst_dof) {
     std::vector<double> r(nf_);
@@ -667,7 +603,7 @@ class CollocationNlp : public NlpProblem {
     const double T = duration(x.data());
     for (const Target& t : targets_) {
       loadPoint(w, x.data(), t.collocation_point, T);
-      const double at = fraction_[t.collocation_point] * T;
+      const double at = layout_.fraction[t.collocation_point] * T;
       const double miss =
           (avatar_.pointPosition(w.state, t.point) - targetPosition(t, at)).norm() - t.tolerance;
       if (miss > worst) {
@@ -699,7 +635,66 @@ class CollocationNlp : public NlpProblem {
     double sign = 1.0;
   };
 
-  int var(int point, int kind, int dof) const { return (point * 4 + kind) * nf_ + dof; }
+  /// Simbody's kinematics at one point of x, the state realized on first use (for the goals and
+  /// rows on named points).
+  class WorkspaceKinematics : public PointKinematics {
+   public:
+    WorkspaceKinematics(const CollocationNlp& nlp, Workspace& w, const double* x)
+        : nlp_(nlp), w_(w), x_(x), T_(nlp.duration(x)) {}
+    /// This object, moved to point p.
+    PointKinematics& at(int p) {
+      if (p != p_) loaded_ = false;
+      p_ = p;
+      return *this;
+    }
+    Eigen::Vector3d position(int point) override {
+      return nlp_.avatar_.pointPosition(state(), point);
+    }
+    Eigen::MatrixXd jacobian(int point) override {
+      return nlp_.avatar_.pointJacobian(state(), point)(Eigen::all, nlp_.free_);
+    }
+    Eigen::MatrixXd curvature(int point, const Eigen::Vector3d& f) override {
+      return nlp_.avatar_.pointPositionCurvature(state(), point, f)(nlp_.free_, nlp_.free_);
+    }
+
+   private:
+    const SimTK::State& state() {
+      if (!loaded_) nlp_.loadPoint(w_, x_, p_, T_);
+      loaded_ = true;
+      return w_.state;
+    }
+    const CollocationNlp& nlp_;
+    Workspace& w_;
+    const double* x_;
+    double T_;
+    int p_ = -1;
+    bool loaded_ = false;
+  };
+
+  /// The objective's terms, one per goal of the problem.
+  void makeGoals() {
+    const L& l = layout_;
+    const std::vector<double> scale(scale_.data(), scale_.data() + nf_);
+    const std::vector<double> heat(heat_.data(), heat_.data() + nf_);
+    goals_.push_back(std::make_unique<EffortGoal>(p_.effort_weight, l, is_global_, scale));
+    goals_.push_back(std::make_unique<ResidualGoal>(p_.residual_weight, l, is_global_));
+    goals_.push_back(std::make_unique<MetabolicGoal>(p_.metabolic_weight, l, is_global_, heat,
+                                                     p_.basal_rate_W, p_.smooth_abs_epsilon));
+    goals_.push_back(
+        std::make_unique<JointDisplacementGoal>(p_.displacement_weight, l, is_global_, neutral_));
+    goals_.push_back(std::make_unique<DiscomfortGoal>(p_.discomfort_weight, l, is_global_, range_,
+                                                      gamma_, has_range_));
+    goals_.push_back(std::make_unique<JointTrackingGoal>(p_.joint_tracking_weight, l, is_global_,
+                                                         p_.joint_reference, reference_column_));
+    goals_.push_back(std::make_unique<TorqueRateGoal>(p_.torque_rate_weight, l, scale));
+    goals_.push_back(std::make_unique<FinalTimeGoal>(p_.final_time_weight, l));
+    goals_.push_back(std::make_unique<PointTrackingGoal>(l, p_.point_tracking, tracked_points_));
+    for (const auto& goal : goals_) {
+      if (goal->weight() != 0.0 && goal->couplesNeighbourTorques()) neighbour_goal_ = goal.get();
+    }
+  }
+
+  int var(int point, int kind, int dof) const { return layout_.var(point, kind, dof); }
 
   int hessianBlockSize() const { return nf_ * (2 * nf_ + 1) + nf_ * nf_ + 2 * nf_; }
 
@@ -766,7 +761,7 @@ class CollocationNlp : public NlpProblem {
       setQ();
       phi1[i] = weightedResidual(w, x, p, lambda);
       const Eigen::VectorXd m1 = massTimes(w, lambda);
-      for (int j = 0; j < nf_; ++j) w.h_udot_q(j, i) = (m1[j] - m0[j]) / h[i];
+      for (int j = 0; j < nf_; ++j) w.hessian.udot_q(j, i) = (m1[j] - m0[j]) / h[i];
       for (int j = 0; j < nf_; ++j) {
         double& uj = w.u_full[free_[j]];
         const double uj0 = uj;
@@ -792,8 +787,8 @@ class CollocationNlp : public NlpProblem {
       for (int b = 0; b <= a; ++b) {
         const double value = a == b ? (phi2(a, a) - 2.0 * phi1[a] + phi0) / (h[a] * h[a])
                                     : (phi2(a, b) - phi1[a] - phi1[b] + phi0) / (h[a] * h[b]);
-        w.h_qu(a, b) += value;
-        if (a != b) w.h_qu(b, a) += value;
+        w.hessian.qu(a, b) += value;
+        if (a != b) w.hessian.qu(b, a) += value;
       }
     }
   }
@@ -832,106 +827,38 @@ class CollocationNlp : public NlpProblem {
       v = v0;
       const Eigen::VectorXd column = (plus - minus) / (2.0 * step);
       h.col(a) = column.head(n2);
-      if (a < nf_) w.h_udot_q.col(a) = column.tail(nf_);
+      if (a < nf_) w.hessian.udot_q.col(a) = column.tail(nf_);
     }
-    w.h_qu += 0.5 * (h + h.transpose());
+    w.hessian.qu += 0.5 * (h + h.transpose());
   }
 
-  /// sigma x the goals' second derivatives at point p (fixed duration).
-  void goalCurvature(Workspace& w, const double* x, int p, double T, double sigma) const {
-    const double wp = sigma * T * unit_weight_[p];
-    const double e2 = p_.smooth_abs_epsilon * p_.smooth_abs_epsilon;
-    for (int i = 0; i < nf_; ++i) {
-      const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)], tau = x[var(p, kTau, i)];
-      if (is_global_[i]) {
-        w.h_tau_tau[i] += 2.0 * p_.residual_weight * wp;
-        continue;
-      }
-      w.h_tau_tau[i] += 2.0 * p_.effort_weight * wp / (scale_[i] * scale_[i]);
-      if (p_.metabolic_weight != 0.0) {
-        // sqrt(a^2 + e^2), a = tau u: d2/dtau2 = u^2 e^2 / P^3, d2/du2 = tau^2 e^2 / P^3,
-        // d2/dtau du = a (a^2 + 2 e^2) / P^3; sqrt(tau^2 + e^2): d2/dtau2 = e^2 / Q^3.
-        const double wm = p_.metabolic_weight * wp;
-        const double a = tau * u;
-        const double power = std::sqrt(a * a + e2), power3 = power * power * power;
-        const double torque = std::sqrt(tau * tau + e2);
-        w.h_tau_tau[i] += wm * (u * u * e2 / power3 + heat_[i] * e2 / (torque * torque * torque));
-        w.h_qu(nf_ + i, nf_ + i) += wm * tau * tau * e2 / power3;
-        w.h_tau_u[i] += wm * a * (a * a + 2.0 * e2) / power3;
-      }
-      double d = 0.0, dd = 0.0;
-      if (p_.displacement_weight != 0.0) {
-        jointDisplacementTerm(q, neutral_[i], 1.0, &d, &dd);
-        w.h_qu(i, i) += p_.displacement_weight * wp * dd;
-      }
-      if (p_.discomfort_weight != 0.0 && has_range_[i]) {
-        discomfortTerm(q, range_[i], gamma_[i], &d, &dd);
-        w.h_qu(i, i) += p_.discomfort_weight * wp * dd;
-      }
-      if (p_.joint_tracking_weight != 0.0 && reference_column_[i] >= 0)
-        w.h_qu(i, i) += 2.0 * p_.joint_tracking_weight * wp;
-    }
-    if (p_.torque_rate_weight != 0.0) {
-      for (int side : {-1, 1}) {  // the intervals before and after p
-        const int other = p + side;
-        if (other < 0 || other >= points_) continue;
-        const double dt = T * std::abs(fraction_[other] - fraction_[p]);
-        for (int i = 0; i < nf_; ++i)
-          w.h_tau_tau[i] += 2.0 * sigma * p_.torque_rate_weight / (scale_[i] * scale_[i] * dt);
-      }
-    }
-  }
-
-  /// Point targets, point bounds and point tracking at point p: their Jacobians' products and the
-  /// position curvature of AvatarSystem::pointPositionCurvature.
-  void kinematicCurvature(Workspace& w, const double* x, int p, double T, double sigma,
-                          const double* lambda) {
-    bool loaded = false;
-    auto load = [&] {
-      if (!loaded) loadPoint(w, x, p, T);
-      loaded = true;
-    };
-    // H += weight (J^T J) + C(f), over the free DOFs.
-    auto add = [&](int point, double jtj_weight, const Eigen::Vector3d& f) {
-      Eigen::MatrixXd h = avatar_.pointPositionCurvature(w.state, point, f)(free_, free_);
-      if (jtj_weight != 0.0) {
-        const Eigen::MatrixXd j = avatar_.pointJacobian(w.state, point)(Eigen::all, free_);
-        h += jtj_weight * j.transpose() * j;
-      }
-      w.h_qu.topLeftCorner(nf_, nf_) += h;
-    };
-    for (size_t k = 0; k < targets_.size(); ++k) {
-      const Target& t = targets_[k];
+  /// Point targets and point bounds at point p: their Jacobians' products and the position
+  /// curvature of AvatarSystem::pointPositionCurvature.
+  void kinematicCurvature(Workspace& w, const double* x, int p, double T, const double* lambda) {
+    WorkspaceKinematics kinematics(*this, w, x);
+    PointKinematics& k = kinematics.at(p);
+    Eigen::Block<Eigen::MatrixXd> h_q = w.hessian.qu.topLeftCorner(nf_, nf_);
+    for (size_t c = 0; c < targets_.size(); ++c) {
+      const Target& t = targets_[c];
       if (t.collocation_point != p) continue;
-      const int row = target_rows_[k];
+      const int row = target_rows_[c];
       if (lambda[row] == 0.0 &&
           (t.tolerance > 0.0 || (lambda[row + 1] == 0.0 && lambda[row + 2] == 0.0)))
         continue;
-      load();
-      if (t.tolerance > 0.0) {  // |e|^2 / tol^2
-        const Eigen::Vector3d e =
-            avatar_.pointPosition(w.state, t.point) - targetPosition(t, fraction_[p] * T);
+      if (t.tolerance > 0.0) {  // |e|^2 / tol^2: Gauss-Newton J^T J and the curvature along e
+        const Eigen::Vector3d e = k.position(t.point) - targetPosition(t, layout_.fraction[p] * T);
         const double s = 2.0 * lambda[row] / (t.tolerance * t.tolerance);
-        add(t.point, s, s * e);
+        const Eigen::MatrixXd j = k.jacobian(t.point);
+        h_q += k.curvature(t.point, s * e) + s * j.transpose() * j;
       } else {
-        add(t.point, 0.0, Eigen::Vector3d(lambda[row], lambda[row + 1], lambda[row + 2]));
+        h_q += k.curvature(t.point, Eigen::Vector3d(lambda[row], lambda[row + 1], lambda[row + 2]));
       }
     }
-    for (size_t k = 0; k < bounds_.size(); ++k) {
-      const Bound& b = bounds_[k];
-      const double l = lambda[first_bound_row_ + static_cast<int>(k)];
+    for (size_t c = 0; c < bounds_.size(); ++c) {
+      const Bound& b = bounds_[c];
+      const double l = lambda[first_bound_row_ + static_cast<int>(c)];
       if (b.collocation_point != p || l == 0.0) continue;
-      load();
-      add(b.point, 0.0, l * Eigen::Vector3d::Unit(b.axis));
-    }
-    for (size_t c = 0; c < p_.point_tracking.size(); ++c) {
-      const PointTracking& t = p_.point_tracking[c];
-      const double s = 2.0 * sigma * t.weight * T * unit_weight_[p];
-      if (s == 0.0) continue;
-      load();
-      const Eigen::Vector3d e =
-          avatar_.pointPosition(w.state, tracked_points_[c]) - t.target_G_m(fraction_[p] * T);
-      add(tracked_points_[c], s, s * e);
+      h_q += k.curvature(b.point, l * Eigen::Vector3d::Unit(b.axis));
     }
   }
 
@@ -959,14 +886,14 @@ class CollocationNlp : public NlpProblem {
       const double h_qq = (gq_p - gq_m) / (2.0 * hq);
       const double h_uu = (gu_up - gu_um) / (2.0 * hu);
       const double h_qu = 0.5 * ((gu_p - gu_m) / (2.0 * hq) + (gq_up - gq_um) / (2.0 * hu));
-      w.h_qu(i, i) += h_qq;
-      w.h_qu(nf_ + i, nf_ + i) += h_uu;
-      w.h_qu(nf_ + i, i) += h_qu;
-      w.h_qu(i, nf_ + i) += h_qu;
+      w.hessian.qu(i, i) += h_qq;
+      w.hessian.qu(nf_ + i, nf_ + i) += h_uu;
+      w.hessian.qu(nf_ + i, i) += h_qu;
+      w.hessian.qu(i, nf_ + i) += h_qu;
     }
   }
 
-  int timeVariable() const { return points_ * 4 * nf_; }
+  int timeVariable() const { return layout_.timeVariable(); }
 
   int freeIndex(const std::string& name) const {
     for (size_t i = 0; i < p_.free_dofs.size(); ++i) {
@@ -1025,8 +952,8 @@ class CollocationNlp : public NlpProblem {
   int nearestPoint(double time_s) const {
     int nearest = 0;
     for (int q = 1; q < points_; ++q) {
-      if (std::abs(fraction_[q] * p_.duration_s - time_s) <
-          std::abs(fraction_[nearest] * p_.duration_s - time_s))
+      if (std::abs(layout_.fraction[q] * p_.duration_s - time_s) <
+          std::abs(layout_.fraction[nearest] * p_.duration_s - time_s))
         nearest = q;
     }
     return nearest;
@@ -1178,30 +1105,6 @@ class CollocationNlp : public NlpProblem {
     return p_.point_targets[t.source].target_G_m(time_s);
   }
 
-  /// weight x integral of |x - target|^2 over the tracked points; adds the q gradient to `grad`.
-  double pointTrackingGoal(const double* x, double* grad) {
-    if (p_.point_tracking.empty()) return 0.0;
-    const double T = duration(x);
-    Workspace& w = workspaces_[0];
-    double f = 0.0;
-    for (int p = 0; p < points_; ++p) {
-      loadPoint(w, x, p, T);
-      const double wp = T * unit_weight_[p];
-      for (size_t c = 0; c < p_.point_tracking.size(); ++c) {
-        const PointTracking& t = p_.point_tracking[c];
-        const Eigen::Vector3d e =
-            avatar_.pointPosition(w.state, tracked_points_[c]) - t.target_G_m(fraction_[p] * T);
-        f += t.weight * wp * e.squaredNorm();
-        if (grad) {
-          const Eigen::MatrixXd jac = avatar_.pointJacobian(w.state, tracked_points_[c]);
-          for (int i = 0; i < nf_; ++i)
-            grad[var(p, kQ, i)] += 2.0 * t.weight * wp * jac.col(free_[i]).dot(e);
-        }
-      }
-    }
-    return f;
-  }
-
   /// Runs f(point, workspace) for every collocation point, spread over the workspaces' threads.
   template <class F>
   void forEachPoint(F&& f) {
@@ -1234,7 +1137,7 @@ class CollocationNlp : public NlpProblem {
       w.u_full[free_[i]] = x[var(p, kU, i)];
       w.udot_full[free_[i]] = x[var(p, kUDot, i)];
     }
-    w.t_s = fraction_[p] * T;
+    w.t_s = layout_.fraction[p] * T;
   }
 
   /// loadVariables, and the Simbody state realized there (for kinematics and the mass matrix).
@@ -1318,14 +1221,14 @@ class CollocationNlp : public NlpProblem {
     writeDynamicsBlock(w, out);
   }
 
-  /// d residual / d T at point p (its time is fraction_[p] T) by central differences, when
+  /// d residual / d T at point p (its time is layout_.fraction[p] T) by central differences, when
   /// time-dependent loads make it nonzero.
   void timeColumn(Workspace& w, const double* x, int p, double T) const {
     if (!dynamics_time_column_) return;
-    const double t0 = fraction_[p] * T, step = 1e-6 * (1.0 + T);
-    w.t_s = t0 + step * fraction_[p];
+    const double t0 = layout_.fraction[p] * T, step = 1e-6 * (1.0 + T);
+    w.t_s = t0 + step * layout_.fraction[p];
     residual(w, x, p, w.plus.data());
-    w.t_s = t0 - step * fraction_[p];
+    w.t_s = t0 - step * layout_.fraction[p];
     residual(w, x, p, w.minus.data());
     w.t_s = t0;
     for (int r = 0; r < nf_; ++r) w.d_dT[r] = (w.plus[r] - w.minus[r]) / (2.0 * step);
@@ -1352,8 +1255,9 @@ class CollocationNlp : public NlpProblem {
   std::vector<int> free_;
   std::vector<bool> is_global_, has_range_;
   int nf_ = 0, ppi_ = 1, points_ = 0;
-  std::vector<double> unit_weight_;  ///< quadrature weight of each point for a unit duration
-  std::vector<double> fraction_;     ///< time of each point / duration
+  CollocationLayout layout_;
+  std::vector<std::unique_ptr<CollocationGoal>> goals_;
+  const CollocationGoal* neighbour_goal_ = nullptr;  ///< the goal coupling neighbouring torques
   std::vector<Target> targets_;
   std::vector<Bound> bounds_;
   std::vector<Periodic> periodic_;
