@@ -12,6 +12,9 @@ add_library(dhsim_engine
   simulation/trajectory.cpp
   simulation/trajectory_io.cpp
   optimal_control/collocation.cpp
+  optimal_control/collocation_hessian.cpp
+  optimal_control/collocation_jacobian.cpp
+  optimal_control/collocation_nlp.cpp
   optimal_control/goals/collocation_goal.cpp
   optimal_control/goals/discomfort_goal.cpp
   optimal_control/goals/effort_goal.cpp

@@ -9,6 +9,7 @@ dhsim_add_test(dhsim_engine_tests
     simulation/gltf_export_test.cpp
     simulation/trajectory_io_test.cpp
     optimal_control/collocation_fixtures.cpp
+    optimal_control/goals/collocation_goals_test.cpp
     optimal_control/collocation_problem_test.cpp
     optimal_control/collocation_test.cpp
     optimal_control/ipopt_solver_test.cpp

@@ -1,0 +1,152 @@
+// Each collocation goal on its own: its gradient equal to central differences of its value, and
+// its point Hessian (and neighbour-torque entries) equal to central differences of its gradient,
+// entry by entry, at random variables of a three-DOF, five-point layout with one global DOF.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "engine/optimal_control/goals/discomfort_goal.h"
+#include "engine/optimal_control/goals/effort_goal.h"
+#include "engine/optimal_control/goals/final_time_goal.h"
+#include "engine/optimal_control/goals/joint_displacement_goal.h"
+#include "engine/optimal_control/goals/joint_tracking_goal.h"
+#include "engine/optimal_control/goals/metabolic_goal.h"
+#include "engine/optimal_control/goals/residual_goal.h"
+#include "engine/optimal_control/goals/torque_rate_goal.h"
+
+namespace dhsim::engine {
+namespace {
+
+using L = CollocationLayout;
+
+/// Goals that use no kinematics get this one; asking it anything fails the test.
+class NoKinematics : public PointKinematics {
+ public:
+  Eigen::Vector3d position(int) override { throw std::logic_error("no kinematics"); }
+  Eigen::MatrixXd jacobian(int) override { throw std::logic_error("no kinematics"); }
+  Eigen::MatrixXd curvature(int, const Eigen::Vector3d&) override {
+    throw std::logic_error("no kinematics");
+  }
+};
+
+CollocationLayout smallLayout() {
+  CollocationLayout l;
+  l.num_free = 3;
+  l.num_points = 5;
+  l.fixed_duration_s = 1.3;
+  l.fraction = {0.0, 0.2, 0.5, 0.7, 1.0};
+  l.unit_weight = {0.1, 0.25, 0.25, 0.25, 0.15};
+  return l;
+}
+
+void expectDerivativesMatch(const CollocationGoal& goal, const CollocationLayout& l) {
+  NoKinematics none;
+  const KinematicsAt at = [&](int) -> PointKinematics& { return none; };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> sym(-1.0, 1.0);
+  const int n = l.numVariables(), nf = l.num_free;
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(n, [&] { return sym(rng); });
+    auto gradient = [&](const Eigen::VectorXd& v) {
+      Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+      goal.addGradient(v.data(), at, g.data());
+      return g;
+    };
+    const Eigen::VectorXd g = gradient(x);
+    const double h = 1e-6;
+    Eigen::MatrixXd hessian(n, n);  // by differences of the gradient
+    for (int c = 0; c < n; ++c) {
+      Eigen::VectorXd plus = x, minus = x;
+      plus[c] += h;
+      minus[c] -= h;
+      const double numeric = (goal.value(plus.data(), at) - goal.value(minus.data(), at)) / (2 * h);
+      EXPECT_NEAR(g[c], numeric, 1e-6 * (1.0 + std::abs(numeric)))
+          << goal.name() << ": gradient by variable " << c;
+      hessian.col(c) = (gradient(plus) - gradient(minus)) / (2 * h);
+    }
+    const double sigma = 0.7;
+    for (int p = 0; p < l.num_points; ++p) {
+      PointHessian block;
+      block.resize(nf);
+      block.setZero();
+      goal.addPointHessian(x.data(), p, sigma, none, block);
+      auto expect = [&](double given, int r, int c, const char* what) {
+        const double numeric = sigma * hessian(r, c);
+        EXPECT_NEAR(given, numeric, 1e-5 * (1.0 + std::abs(numeric)))
+            << goal.name() << ": " << what << " at point " << p;
+      };
+      for (int a = 0; a < 2 * nf; ++a) {
+        const int ra = a < nf ? l.var(p, L::kQ, a) : l.var(p, L::kU, a - nf);
+        for (int b = 0; b < 2 * nf; ++b) {
+          const int rb = b < nf ? l.var(p, L::kQ, b) : l.var(p, L::kU, b - nf);
+          expect(block.qu(a, b), ra, rb, "(q, u) block");
+        }
+      }
+      for (int i = 0; i < nf; ++i) {
+        expect(block.tau_u[i], l.var(p, L::kTau, i), l.var(p, L::kU, i), "(tau, u)");
+        expect(block.tau_tau[i], l.var(p, L::kTau, i), l.var(p, L::kTau, i), "(tau, tau)");
+        for (int j = 0; j < nf; ++j) {
+          // Entries outside the block's pattern are zero.
+          if (j != i) {
+            EXPECT_NEAR(hessian(l.var(p, L::kTau, i), l.var(p, L::kU, j)), 0.0, 1e-6);
+            EXPECT_NEAR(hessian(l.var(p, L::kTau, i), l.var(p, L::kTau, j)), 0.0, 1e-6);
+          }
+          EXPECT_NEAR(hessian(l.var(p, L::kUDot, i), l.var(p, L::kQ, j)), 0.0, 1e-6);
+        }
+        if (p + 1 < l.num_points) {
+          const double numeric = sigma * hessian(l.var(p + 1, L::kTau, i), l.var(p, L::kTau, i));
+          const double given = goal.neighbourTorqueHessian(x.data(), p, i, sigma);
+          EXPECT_NEAR(given, numeric, 1e-5 * (1.0 + std::abs(numeric)))
+              << goal.name() << ": neighbour torques at point " << p;
+          if (!goal.couplesNeighbourTorques()) {
+            EXPECT_EQ(given, 0.0);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(CollocationGoals, DerivativesEqualDifferencesOfTheirValues) {
+  const CollocationLayout l = smallLayout();
+  const std::vector<bool> is_global = {false, true, false};
+  const std::vector<double> scale = {2.0, 1.0, 0.5};
+  const std::vector<JointRange> range = {{-1.2, 1.1, 0.1}, {-2.0, 2.0, 0.0}, {-0.9, 1.3, 0.2}};
+  Trajectory reference({"q/a", "q/c"});
+  reference.append(0.0, Eigen::Vector2d(0.1, -0.2));
+  reference.append(1.3, Eigen::Vector2d(0.4, 0.3));
+  std::vector<std::unique_ptr<CollocationGoal>> goals;
+  goals.push_back(std::make_unique<EffortGoal>(1.5, l, is_global, scale));
+  goals.push_back(std::make_unique<ResidualGoal>(2.0, l, is_global));
+  goals.push_back(std::make_unique<MetabolicGoal>(0.8, l, is_global,
+                                                  std::vector<double>{1.0, 0.0, 0.5}, 80.0, 0.3));
+  goals.push_back(std::make_unique<JointDisplacementGoal>(1.2, l, is_global,
+                                                          std::vector<double>{0.1, 0.0, -0.3}));
+  goals.push_back(std::make_unique<DiscomfortGoal>(0.9, l, is_global, range,
+                                                   std::vector<double>{1e2, 1.0, 1e4},
+                                                   std::vector<bool>{true, true, true}));
+  goals.push_back(std::make_unique<JointTrackingGoal>(1.1, l, is_global, reference,
+                                                      std::vector<int>{0, -1, 1}));
+  goals.push_back(std::make_unique<TorqueRateGoal>(0.6, l, scale));
+  goals.push_back(std::make_unique<FinalTimeGoal>(0.4, l));
+  for (const auto& goal : goals) expectDerivativesMatch(*goal, l);
+}
+
+TEST(CollocationGoals, IntegralsUseTheQuadratureWeights) {
+  // Residual of a constant torque on the global DOF: weight x T x sum(w) x tau^2.
+  const CollocationLayout l = smallLayout();
+  const ResidualGoal goal(2.0, l, {false, true, false});
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(l.numVariables());
+  for (int p = 0; p < l.num_points; ++p) x[l.var(p, L::kTau, 1)] = 3.0;
+  NoKinematics none;
+  const double value = goal.value(x.data(), [&](int) -> PointKinematics& { return none; });
+  EXPECT_NEAR(value, 2.0 * 1.3 * 1.0 * 9.0, 1e-12);
+  EXPECT_NEAR(FinalTimeGoal(0.4, l).value(x.data(), {}), 0.4 * 1.3, 1e-15);
+}
+
+}  // namespace
+}  // namespace dhsim::engine
