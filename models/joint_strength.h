@@ -22,14 +22,9 @@
 #include <vector>
 
 #include "models/avatar_model.h"
+#include "models/scalar_value.h"
 
 namespace dhsim::models {
-
-/// The double value of a scalar, for the branches of code templated on it (the twin's dual
-/// numbers provide their own overload, found by argument-dependent lookup).
-inline double scalarValue(double x) {
-  return x;
-}
 
 /// A malformed strength file or one that does not fit the model. what() names the file, the entry
 /// and the value.

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/multibody/dual.h"
+#include "models/joint_strength.h"
 #include "engine/multibody/spatial_algebra.h"
 #include "engine/multibody/twin_algorithms.h"
 
@@ -82,6 +83,25 @@ MultibodyTwin::StrengthLimits MultibodyTwin::strengthLimits(int dof, double q, d
   out.dmin_du = tau_min.d[1];
   out.dmax_dq = tau_max.d[0];
   out.dmax_du = tau_max.d[1];
+  return out;
+}
+
+MultibodyTwin::StrengthCurvature MultibodyTwin::strengthCurvature(int dof, double q,
+                                                                  double u) const {
+  if (dof < 0 || dof >= numDofs())
+    throw std::out_of_range("MultibodyTwin::strengthCurvature: no DOF " + std::to_string(dof));
+  using D1 = Dual<2>;
+  using D2 = Dual<2, D1>;
+  D2 tau_min, tau_max;
+  strength().limitsAt(dof, D2::variable(D1::variable(q, 0), 0), D2::variable(D1::variable(u, 1), 1),
+                      tau_min, tau_max);
+  StrengthCurvature out;
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b) {
+      out.tau_min(a, b) = tau_min.d[a].d[b];
+      out.tau_max(a, b) = tau_max.d[a].d[b];
+    }
+  }
   return out;
 }
 

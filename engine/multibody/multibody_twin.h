@@ -85,6 +85,13 @@ class MultibodyTwin {
     double dmin_dq = 0.0, dmin_du = 0.0, dmax_dq = 0.0, dmax_du = 0.0;
   };
   StrengthLimits strengthLimits(int dof, double q, double u) const;
+  /// Second derivatives of the same by (q, u) (2 x 2; q first), exact within the branch of the
+  /// strength curves that (q, u) lies in (nested dual numbers): at a kink of the curves, such as
+  /// the change of velocity law at u = 0, the branch of u >= 0.
+  struct StrengthCurvature {
+    Eigen::Matrix2d tau_min = Eigen::Matrix2d::Zero(), tau_max = Eigen::Matrix2d::Zero();
+  };
+  StrengthCurvature strengthCurvature(int dof, double q, double u) const;
 
   // -- double-precision queries (allocating; the hot paths use twin_algorithms.h) ---------------
   /// Position of a named point in ground at posture q (DH order), m.

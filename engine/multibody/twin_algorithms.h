@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "engine/multibody/multibody_twin.h"
-#include "models/joint_strength.h"
+#include "models/scalar_value.h"
 
 namespace dhsim::engine {
 

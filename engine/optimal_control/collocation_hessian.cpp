@@ -220,22 +220,11 @@ void CollocationNlp::strengthCurvature(Workspace& w, const double* x, int p,
     const int row = first_strength_row_ + 2 * (p * ns + s);
     const double l_max = lambda[row], l_min = lambda[row + 1];
     if (l_max == 0.0 && l_min == 0.0) continue;
-    const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)];
-    const double hq = 1e-6 * (1.0 + std::abs(q)), hu = 1e-6 * (1.0 + std::abs(u));
-    // Second derivatives of l_min tau_min - l_max tau_max by central differences.
-    auto gradient = [&](double qq, double uu, double& g_q, double& g_u) {
-      const MultibodyTwin::StrengthLimits limits = twin_.strengthLimits(free_[i], qq, uu);
-      g_q = l_min * limits.dmin_dq - l_max * limits.dmax_dq;
-      g_u = l_min * limits.dmin_du - l_max * limits.dmax_du;
-    };
-    double gq_p, gu_p, gq_m, gu_m, gq_up, gu_up, gq_um, gu_um;
-    gradient(q + hq, u, gq_p, gu_p);
-    gradient(q - hq, u, gq_m, gu_m);
-    gradient(q, u + hu, gq_up, gu_up);
-    gradient(q, u - hu, gq_um, gu_um);
-    const double h_qq = (gq_p - gq_m) / (2.0 * hq);
-    const double h_uu = (gu_up - gu_um) / (2.0 * hu);
-    const double h_qu = 0.5 * ((gu_p - gu_m) / (2.0 * hq) + (gq_up - gq_um) / (2.0 * hu));
+    // l_min tau_min - l_max tau_max: the twin's exact second derivatives.
+    const MultibodyTwin::StrengthCurvature c =
+        twin_.strengthCurvature(free_[i], x[var(p, kQ, i)], x[var(p, kU, i)]);
+    const Eigen::Matrix2d h = l_min * c.tau_min - l_max * c.tau_max;
+    const double h_qq = h(0, 0), h_uu = h(1, 1), h_qu = h(0, 1);
     w.hessian.qu(i, i) += h_qq;
     w.hessian.qu(nf_ + i, nf_ + i) += h_uu;
     w.hessian.qu(nf_ + i, i) += h_qu;

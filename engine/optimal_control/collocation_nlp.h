@@ -67,8 +67,8 @@ class CollocationNlp : public NlpProblem {
   /// gradient of lambda^T ID(q, u, udot) along q and u (with finite-difference Jacobians: second
   /// differences of lambda^T ID, and differences of M(q) lambda for the udot x q block; ID is
   /// linear in udot); the goals' closed forms; kinematic rows from the point and
-  /// angular Jacobians; the strength rows by central differences of the twin's exact strength
-  /// derivatives. The defects, periodicity and average speeds are linear at a fixed duration.
+  /// angular Jacobians; the strength rows from the twin's exact second derivatives of the
+  /// strength surfaces. The defects, periodicity and average speeds are linear at a fixed duration.
   void hessianValues(const double* x, double sigma, const double* lambda, double* v) override;
 
   /// Solution trajectory from the variables.

@@ -17,6 +17,7 @@
 #include "engine/multibody/dual_inverse_dynamics_derivatives.h"
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"
+#include "models/joint_strength.h"
 #include "tests/engine/builtin_avatars.h"
 #include "tests/engine/optimal_control/collocation_fixtures.h"
 
@@ -250,6 +251,20 @@ TEST_P(MultibodyTwinTest, StrengthLimitsEqualSimbodyActuatorsAndTheirDifferences
       expectSlope(s.dmax_du, (up.max[k] - um.max[k]) / (2 * h), "d tau_max / d u");
       expectSlope(s.dmin_dq, (qp.min[k] - qm.min[k]) / (2 * h), "d tau_min / d q");
       expectSlope(s.dmin_du, (up.min[k] - um.min[k]) / (2 * h), "d tau_min / d u");
+      // Second derivatives: central differences of the exact first derivatives.
+      const MultibodyTwin::StrengthCurvature c = twin.strengthCurvature(k, q[k], u[k]);
+      const MultibodyTwin::StrengthLimits sq_p = twin.strengthLimits(k, q[k] + h, u[k]);
+      const MultibodyTwin::StrengthLimits sq_m = twin.strengthLimits(k, q[k] - h, u[k]);
+      const MultibodyTwin::StrengthLimits su_p = twin.strengthLimits(k, q[k], u[k] + h);
+      const MultibodyTwin::StrengthLimits su_m = twin.strengthLimits(k, q[k], u[k] - h);
+      expectSlope(c.tau_max(0, 0), (sq_p.dmax_dq - sq_m.dmax_dq) / (2 * h), "d2 tau_max / dq2");
+      expectSlope(c.tau_max(1, 1), (su_p.dmax_du - su_m.dmax_du) / (2 * h), "d2 tau_max / du2");
+      expectSlope(c.tau_max(0, 1), (su_p.dmax_dq - su_m.dmax_dq) / (2 * h), "d2 tau_max / dq du");
+      expectSlope(c.tau_max(1, 0), (sq_p.dmax_du - sq_m.dmax_du) / (2 * h), "d2 tau_max / du dq");
+      expectSlope(c.tau_min(0, 0), (sq_p.dmin_dq - sq_m.dmin_dq) / (2 * h), "d2 tau_min / dq2");
+      expectSlope(c.tau_min(1, 1), (su_p.dmin_du - su_m.dmin_du) / (2 * h), "d2 tau_min / du2");
+      expectSlope(c.tau_min(0, 1), (su_p.dmin_dq - su_m.dmin_dq) / (2 * h), "d2 tau_min / dq du");
+      expectSlope(c.tau_min(1, 0), (sq_p.dmin_du - sq_m.dmin_du) / (2 * h), "d2 tau_min / du dq");
       // The strength model's own analytic derivatives agree to roundoff.
       if (!avatar.isGlobalDof(k)) {
         double dq = 0.0, du = 0.0;
@@ -270,6 +285,18 @@ TEST_P(MultibodyTwinTest, StrengthLimitsEqualSimbodyActuatorsAndTheirDifferences
   EXPECT_GT(eccentric, 100);
   EXPECT_GT(concentric, 100);
   EXPECT_GT(on_floor, 10);
+  // At rest (u = 0, the kink between the concentric and eccentric laws) the curvature is that of
+  // the concentric branch: one-sided differences of the first derivatives from u = 0 upwards.
+  for (int k = 0; k < n; ++k) {
+    if (avatar.isGlobalDof(k)) continue;
+    const double q0 = m.dof(k).neutral, h = 1e-7;
+    const MultibodyTwin::StrengthCurvature c = twin.strengthCurvature(k, q0, 0.0);
+    const MultibodyTwin::StrengthLimits at = twin.strengthLimits(k, q0, 0.0);
+    const MultibodyTwin::StrengthLimits up = twin.strengthLimits(k, q0, h);
+    const double scale = std::max(1.0, std::abs(c.tau_max(1, 1)));
+    EXPECT_NEAR(c.tau_max(1, 1), (up.dmax_du - at.dmax_du) / h, 1e-5 * scale) << m.dof(k).name;
+    EXPECT_TRUE(std::isfinite(c.tau_min(1, 1))) << m.dof(k).name;
+  }
   // A scale changed after the twin was built (fatigue between solves) is seen too.
   avatar.updStrength().setScale(elbow, 0.8);
   const double peak = avatar.strength().positiveCurve(elbow).capacity(0.5, 0.0);
