@@ -201,8 +201,9 @@ LeverScenario loadLeverScenario(const std::string& path_or_name) {
       sc.free_branches.push_back(r.text(branches[i], Reader::index("free_branches", i)));
   }
 
-  const Fields motion(r, mapOrEmpty(root, "motion"), "motion",
-                      {"duration", "intervals", "transcription", "time_law"});
+  const Fields motion(
+      r, mapOrEmpty(root, "motion"), "motion",
+      {"duration", "intervals", "transcription", "time_law", "interpolate_torque_midpoints"});
   motion.positive("duration", sc.duration_s);
   motion.positiveInt("intervals", sc.intervals);
   motion.text("transcription", sc.transcription);
@@ -210,6 +211,7 @@ LeverScenario loadLeverScenario(const std::string& path_or_name) {
     r.fail("motion.transcription",
            "'" + sc.transcription + "': expected hermite-simpson or trapezoidal");
   motion.text("time_law", sc.time_law);
+  motion.flag("interpolate_torque_midpoints", sc.interpolate_torque_midpoints);
   try {
     pathFraction(sc.time_law, 0.5);
   } catch (const std::invalid_argument& e) {
@@ -378,6 +380,7 @@ LeverSetup buildLever(const LeverScenario& sc, int percentile) {
   p.duration_s = sc.duration_s;
   p.intervals = sc.intervals;
   p.transcription = sc.transcription;
+  p.interpolate_torque_midpoints = sc.interpolate_torque_midpoints;
   const LeverScenario scenario = sc;
   p.point_targets.push_back(
       {sc.handle_point,

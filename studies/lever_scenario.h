@@ -13,7 +13,9 @@
 //     feet_on_floor: true      # pelvis_tz set so that the lowest foot point touches z = 0
 //   free_branches: [spine, arm_r, arm_l]       # every other DOF is held at the seat posture
 //   motion: {duration: 2, intervals: 20, transcription: hermite-simpson,
-//            time_law: minimum-jerk}           # or smoothstep (3 s^2 - 2 s^3) or linear
+//            time_law: minimum-jerk,           # or smoothstep (3 s^2 - 2 s^3) or linear
+//            interpolate_torque_midpoints: false}  # true: midpoint torques the mean of the ends'
+//                                              # (OcpProblem::interpolate_torque_midpoints)
 //   handle: {point: grip_r, start: [0.10, -0.30, 0.60], end: [0.10, -0.30, 0.20],
 //            tolerance: 0.005, resistance: 5}  # m from the hip point, ground axes; m; N
 //   wheel: {point: grip_l, position: [0.40, 0.16, 0.62], tolerance: 0}  # m from the hip point
@@ -63,6 +65,9 @@ struct LeverScenario {
   int intervals = 20;
   std::string transcription = "hermite-simpson";
   std::string time_law = "minimum-jerk";
+  /// Hermite–Simpson midpoint torques tied to their intervals' end points
+  /// (OcpProblem::interpolate_torque_midpoints).
+  bool interpolate_torque_midpoints = false;
 
   std::string handle_point = "grip_r";
   Eigen::Vector3d handle_start_m = Eigen::Vector3d::Zero();  ///< from the hip point, ground axes

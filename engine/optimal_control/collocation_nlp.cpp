@@ -48,7 +48,7 @@ CollocationNlp::CollocationNlp(const AvatarSystem& avatar, OcpProblem problem,
   }
   if (p_.intervals < 1) throw std::invalid_argument("OcpProblem.intervals must be at least 1");
   if (p_.free_dofs.empty()) throw std::invalid_argument("OcpProblem.free_dofs is empty");
-  transcription_ = makeTranscription(p_.transcription);
+  transcription_ = makeTranscription(p_.transcription, p_.interpolate_torque_midpoints);
   for (const std::string& name : p_.free_dofs) free_.push_back(model.dofIndex(name));
   nf_ = static_cast<int>(free_.size());
   held_ = p_.held_posture.size() == 0 ? model.neutralPosture() : p_.held_posture;

@@ -92,7 +92,17 @@ class CollocationNlp : public NlpProblem {
   static constexpr int kQ = CollocationLayout::kQ, kU = CollocationLayout::kU,
                        kUDot = CollocationLayout::kUDot, kTau = CollocationLayout::kTau;
   static int kindOf(PointQuantity q) {
-    return q == PointQuantity::Q ? kQ : (q == PointQuantity::U ? kU : kUDot);
+    switch (q) {
+      case PointQuantity::Q:
+        return kQ;
+      case PointQuantity::U:
+        return kU;
+      case PointQuantity::UDot:
+        return kUDot;
+      case PointQuantity::Tau:
+        return kTau;
+    }
+    return kQ;
   }
 
   /// One point target at one collocation point.

@@ -72,6 +72,11 @@ struct OcpProblem {
   double max_duration_s = 0.0;
   int intervals = 20;
   std::string transcription = "hermite-simpson";  ///< or "trapezoidal"
+  /// Hermite–Simpson: each midpoint's torque is the mean of its interval's end points' (OpenSim
+  /// Moco's interpolate_control_midpoints). Without it a goal on |tau| solved to full tolerance
+  /// can let the torques alternate between the light end points and the heavy midpoints of
+  /// Simpson's quadrature.
+  bool interpolate_torque_midpoints = false;
   /// Bounds on every free DOF's speed (rad/s or m/s) and acceleration.
   double max_speed = 30.0;
   double max_acceleration = 1e4;

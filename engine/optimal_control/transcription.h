@@ -1,8 +1,9 @@
 #pragma once
 // A direct-collocation transcription: where its collocation points lie in each mesh interval, the
 // kinematic defects tying neighbouring points together, and the quadrature of integral goals. In
-// both schemes here the defects are linear in the points' q, u and udot with constant coefficients,
-// the same for every DOF; the dynamics (implicit, at every point) are the collocation's own.
+// both schemes here the defects are linear in the points' q, u, udot (and tau) with constant
+// coefficients, the same for every DOF; the dynamics (implicit, at every point) are the
+// collocation's own.
 
 #include <memory>
 #include <string>
@@ -10,7 +11,7 @@
 
 namespace dhsim::engine {
 
-enum class PointQuantity { Q, U, UDot };
+enum class PointQuantity { Q, U, UDot, Tau };
 
 /// One term of a linear defect: coefficient x (quantity of a point, for the DOF the row is for).
 struct DefectTerm {
@@ -35,7 +36,10 @@ class Transcription {
   virtual std::vector<double> quadratureWeights(double h_s) const = 0;
 };
 
-/// "trapezoidal" or "hermite-simpson"; throws std::invalid_argument for anything else.
-std::unique_ptr<Transcription> makeTranscription(const std::string& name);
+/// "trapezoidal" or "hermite-simpson"; throws std::invalid_argument for anything else. With
+/// `interpolate_torque_midpoints`, Hermite–Simpson also ties each midpoint's torque to the mean of
+/// its interval's end points' (OcpProblem::interpolate_torque_midpoints).
+std::unique_ptr<Transcription> makeTranscription(const std::string& name,
+                                                 bool interpolate_torque_midpoints);
 
 }  // namespace dhsim::engine

@@ -98,6 +98,18 @@ TEST(LeverScenario, TimeLawsRunRestToRest) {
   EXPECT_THROW(pathFraction("cubic", 0.5), std::invalid_argument);
 }
 
+TEST(LeverScenario, InterpolatedTorqueMidpointsReachTheProblem) {
+  const auto dir = freshDir("midpoints");
+  const dhsim::studies::LeverScenario plain = dhsim::studies::loadLeverScenario("lever");
+  EXPECT_FALSE(plain.interpolate_torque_midpoints);
+  const dhsim::studies::LeverScenario tied = dhsim::studies::loadLeverScenario(
+      scenarioWith(dir, "time_law: minimum-jerk",
+                   "time_law: minimum-jerk\n  interpolate_torque_midpoints: true"));
+  EXPECT_TRUE(tied.interpolate_torque_midpoints);
+  EXPECT_TRUE(dhsim::studies::buildLever(tied, 50).problem.interpolate_torque_midpoints);
+  EXPECT_FALSE(dhsim::studies::buildLever(plain, 50).problem.interpolate_torque_midpoints);
+}
+
 TEST(LeverCommand, CoarseLeverIsSolvedAndWritesEveryFile) {
   const CoarseLever& c = coarseLever();
   ASSERT_EQ(c.run.exit_code, 0) << c.run.output;

@@ -431,7 +431,41 @@ TEST(CollocationProblem, WarmStartFromASolutionFileIsResampledToTheMesh) {
   EXPECT_LT(resampled, 0.25 * linear) << resampled << " vs " << linear;
   const OcpSolution fine_warm = solveCollocation(arm, warm, exactHessian());
   ASSERT_TRUE(fine_warm.success) << fine_warm.message;
-  EXPECT_NEAR(fine_warm.objective, cold.objective, 0.02 * cold.objective);
+  // The warm start reaches the cold start's optimum on the same mesh.
+  EXPECT_NEAR(fine_warm.objective, fine_cold.objective, 1e-6 * fine_cold.objective);
+}
+
+/// Interpolated torque midpoints: the rows hold at the solution (a metabolic goal with the exact
+/// Hessian, which without them does not converge on this problem: the torques may trade between
+/// the light end points and the heavy midpoints of Simpson's quadrature) and their Jacobian is
+/// exact.
+TEST(CollocationProblem, InterpolatedTorqueMidpointsAreTheMeansOfTheirEnds) {
+  const AvatarSystem arm(test::twoLinkArm(), Conversion::PerDof);
+  OcpProblem p;
+  p.free_dofs = {"shoulder", "elbow"};
+  p.intervals = 6;
+  p.initial_q = {{"shoulder", -0.5}, {"elbow", 0.2}};
+  p.final_q = {{"shoulder", 0.8}, {"elbow", 1.4}};
+  p.initial_u = p.final_u = {{"shoulder", 0.0}, {"elbow", 0.0}};
+  p.effort_weight = 0.0;
+  p.metabolic_weight = 1.0;
+  p.default_maintenance_heat = 1.0;
+  p.smooth_abs_epsilon = 0.1;
+  p.interpolate_torque_midpoints = true;
+  auto nlp = makeCollocationNlp(arm, p, {});
+  test::expectJacobianMatches(*nlp, "interpolated torque midpoints");
+  const OcpSolution s = solveCollocation(arm, p, exactHessian());
+  ASSERT_TRUE(s.success) << s.message;
+  const Trajectory& t = s.trajectory;
+  const int tau = t.findColumn("tau/elbow");
+  double largest = 0.0;
+  for (int k = 0; k < p.intervals; ++k) {
+    const double mid = t.row(2 * k + 1)[tau],
+                 ends = 0.5 * (t.row(2 * k)[tau] + t.row(2 * k + 2)[tau]);
+    EXPECT_NEAR(mid, ends, 1e-6) << "interval " << k;
+    largest = std::max(largest, std::abs(mid));
+  }
+  EXPECT_GT(largest, 0.1);  // the torques are not trivially zero
 }
 
 TEST(CollocationProblem, BadProblemsNameTheField) {
