@@ -291,6 +291,7 @@ IpoptResult solveWithIpopt(NlpProblem& problem, const IpoptOptions& o) {
     set("limited_memory_max_history", std::to_string(o.limited_memory_history));
   }
   set("mumps_mem_percent", std::to_string(o.mumps_mem_percent));
+  set("mumps_pivot_order", std::to_string(o.mumps_pivot_order));
   for (const auto& [name, value] : o.extra) set(name, value);
 
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);

@@ -34,8 +34,13 @@ struct IpoptOptions {
   /// times the estimate at every factorization; Ipopt enlarges it and refactors when MUMPS runs
   /// short). Measured on the 30-DOF, 101-point collocation KKT: 0.45 -> 0.32 s per iteration.
   int mumps_mem_percent = 30;
+  /// MUMPS fill-reducing ordering (ICNTL(7); Ipopt's default 7 lets MUMPS choose): 5 = METIS.
+  /// Measured on the 30-DOF lever with 20 Hermite–Simpson intervals: the search directions of 40
+  /// exact-Hessian iterations 25.5 -> 7.5 s (and 5.6 -> 0.06 s of system time), the
+  /// limited-memory solve 0.174 -> 0.135 s per iteration.
+  int mumps_pivot_order = 5;
   /// Further Ipopt options by name (numbers, integers or strings as text), e.g.
-  /// {"mumps_pivot_order", "6"}.
+  /// {"mu_strategy", "adaptive"}.
   std::map<std::string, std::string> extra;
   /// Called every iteration with (iteration, objective, primal infeasibility); return false to
   /// stop.
