@@ -17,6 +17,10 @@ motion:
   # Rest to rest along the line: s(t) = 10 (t/T)^3 - 15 (t/T)^4 + 6 (t/T)^5 (minimum jerk), the
   # smooth profile of a deliberate hand movement; zero speed and acceleration at both ends.
   time_law: minimum-jerk
+  # Each midpoint torque the mean of its interval's end points: solved to full tolerance, the
+  # metabolic goal (|tau qdot| and |tau|) otherwise lets the torques alternate between Simpson's
+  # light end points and heavy midpoints (replayed to 1.5 deg RMS instead of 0.022).
+  interpolate_torque_midpoints: true
 handle:
   point: grip_r
   # From the hip point (mid point of the hip joint centres), ground axes: x forward, y left, z up.
@@ -47,22 +51,17 @@ goal:
   smooth_abs_epsilon: 0.05    # W for |tau qdot|, N m for |tau|
   strength_limits: true
 # Constraint tolerance 1e-4: N m for the dynamics defects, m for the wheel, and a relative 1e-4 of
-# the squared tolerance for the handle (so within 5 mm + 0.25 um). With the limited-memory Hessian
-# the dual infeasibility stalls at 1e-2..1 while the objective stops changing, so the solve also
-# ends at Ipopt's acceptable level: 3 iterates in a row feasible to 1e-4, complementarity below
-# 1e-2 and the objective changing by less than 1e-4 (relative); summary.json reports which.
-# Six limited-memory pairs (Ipopt's default): the 6-interval lever took 251 iterations and 27 s
-# with 6, 441 iterations and 124 s with 50.
-# The Hessian of the Lagrangian (hessian: exact) reaches Ipopt's full tolerance instead (6
-# intervals: Solve_Succeeded at 212.6 J after 195 iterations and 85 s, against 214.4 J, 251
-# iterations and 12.5 s): the dynamics' curvature comes from second differences of the inverse
-# dynamics, nearly 9 times the cost of an iteration, and the problem's negative curvature has Ipopt
-# regularize it at nearly every iteration.
+# the squared tolerance for the handle (so within 5 mm + 0.25 um). The Hessian of the Lagrangian
+# (the dynamics' curvature from the differentiable twin's exact gradient, exact goals, kinematics
+# and strength) reaches Ipopt's full tolerance: 20 intervals, Solve_Succeeded at 214.74 J after 176
+# iterations and 63 s, replayed in Simbody to 0.022 deg RMS. The limited-memory approximation
+# (hessian: limited-memory) never does: its dual infeasibility stalls at 1e-2..1 while the
+# objective stops changing, so it needs Ipopt's acceptable level (acceptable_tol: 1.0e-1,
+# acceptable_constr_viol_tol: 1.0e-4, acceptable_iter: 3, acceptable_obj_change_tol: 1.0e-4):
+# 214.72 J after 220 iterations and 30 s, replayed to 0.068 deg RMS.
 solver:
   max_iterations: 3000
-  hessian: limited-memory
-  threads: 0             # one collocation worker per core (6 intervals: 20 s instead of 26 s)
+  hessian: exact
+  threads: 0             # one collocation worker per core
   tolerance: 1.0e-4
   constraint_tolerance: 1.0e-4
-  ipopt: {acceptable_tol: 1.0e-1, acceptable_constr_viol_tol: 1.0e-4, acceptable_iter: 3,
-          acceptable_obj_change_tol: 1.0e-4, limited_memory_max_history: 6}

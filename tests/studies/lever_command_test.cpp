@@ -100,14 +100,14 @@ TEST(LeverScenario, TimeLawsRunRestToRest) {
 
 TEST(LeverScenario, InterpolatedTorqueMidpointsReachTheProblem) {
   const auto dir = freshDir("midpoints");
-  const dhsim::studies::LeverScenario plain = dhsim::studies::loadLeverScenario("lever");
-  EXPECT_FALSE(plain.interpolate_torque_midpoints);
-  const dhsim::studies::LeverScenario tied = dhsim::studies::loadLeverScenario(
-      scenarioWith(dir, "time_law: minimum-jerk",
-                   "time_law: minimum-jerk\n  interpolate_torque_midpoints: true"));
+  const dhsim::studies::LeverScenario tied = dhsim::studies::loadLeverScenario("lever");
   EXPECT_TRUE(tied.interpolate_torque_midpoints);
+  const dhsim::studies::LeverScenario free_midpoints =
+      dhsim::studies::loadLeverScenario(scenarioWith(dir, "interpolate_torque_midpoints: true",
+                                                     "interpolate_torque_midpoints: false"));
+  EXPECT_FALSE(free_midpoints.interpolate_torque_midpoints);
   EXPECT_TRUE(dhsim::studies::buildLever(tied, 50).problem.interpolate_torque_midpoints);
-  EXPECT_FALSE(dhsim::studies::buildLever(plain, 50).problem.interpolate_torque_midpoints);
+  EXPECT_FALSE(dhsim::studies::buildLever(free_midpoints, 50).problem.interpolate_torque_midpoints);
 }
 
 TEST(LeverCommand, CoarseLeverIsSolvedAndWritesEveryFile) {
@@ -336,7 +336,7 @@ TEST(LeverCommand, BadInputExitsTwoWithAMessageAndNoFiles) {
        "motion.time_law"},
       {"lever --scenario " + scenarioWith(dir, "percentile: 50}", "percentile: 40}") + out,
        "avatar.percentile"},
-      {"lever --scenario " + scenarioWith(dir, "hessian: limited-memory", "hessian: newton") + out,
+      {"lever --scenario " + scenarioWith(dir, "hessian: exact", "hessian: newton") + out,
        "solver.hessian: = 'newton': expected exact or limited-memory"},
       {"verify --solution " + (dir / "nowhere").string(), "not a folder"},
       {"verify", "--solution"},
