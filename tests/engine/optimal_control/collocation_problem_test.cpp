@@ -356,12 +356,12 @@ TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
   const int dynamics_rows = nlp->numVariables() / (4 * nf) * nf;  // nf per collocation point
   // (sigma, multipliers on the dynamics rows, on the others, tolerance, step of this check): the
   // goals and the kinematic and strength rows are exact up to the differences of this check (the
-  // goals' gradient is analytic, so a small step; the Jacobian's dynamics blocks are themselves
-  // central differences, so a larger one); the dynamics curvature comes from forward second
-  // differences, good to O(h) ~ 1e-4 of its scale.
+  // goals' gradient is analytic, so a small step; the Jacobian's rows need a larger one against
+  // its rounding); the dynamics curvature comes from central differences of the twin's exact
+  // gradient, O(h^2).
   const std::tuple<double, bool, bool, double, double> cases[] = {{1.0, false, false, 1e-6, 1e-6},
                                                                   {0.0, false, true, 1e-5, 1e-4},
-                                                                  {0.0, true, false, 1e-3, 1e-4}};
+                                                                  {0.0, true, false, 1e-5, 1e-4}};
   for (const auto& [sigma, on_dynamics, on_others, tolerance, step] : cases) {
     Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nlp->numConstraints());
     for (int j = 0; j < lambda.size(); ++j) {
