@@ -324,9 +324,10 @@ void CollocationNlp::constraints(const double* x, double* g) {
   for (int p = 0; p < points_ && !strength_dofs_.empty(); ++p) {
     for (int i : strength_dofs_) {
       const double q = x[var(p, kQ, i)], u = x[var(p, kU, i)], tau = x[var(p, kTau, i)];
-      const MultibodyTwin::StrengthLimits s = twin_.strengthLimits(free_[i], q, u);
-      g[row++] = tau - s.tau_max;
-      g[row++] = s.tau_min - tau;
+      double tau_min = 0.0, tau_max = 0.0;  // the values alone: no derivatives here
+      twin_.strength().limitsAt(free_[i], q, u, tau_min, tau_max);
+      g[row++] = tau - tau_max;
+      g[row++] = tau_min - tau;
     }
   }
   for (const Bound& b : bounds_) {
