@@ -182,7 +182,7 @@ GaitScenario loadGaitScenario(const std::string& path_or_name) {
 
   const ScenarioFields solver(r, mapOrEmpty(root, "solver"), "solver",
                               {"max_iterations", "tolerance", "constraint_tolerance", "max_wall_s",
-                               "threads", "scaling", "ipopt"});
+                               "threads", "hessian", "scaling", "ipopt"});
   readScenarioSolver(solver, sc.solver);
   if (YAML::Node n = solver.get("scaling")) {
     const std::string scaling = r.text(n, "solver.scaling");

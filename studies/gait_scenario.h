@@ -30,6 +30,7 @@
 //   verification: {strides: 3, feedback_frequency: 5, damping_ratio: 1}   # replay, Hz
 //   solver: {max_iterations: 6000, tolerance: 1e-4, constraint_tolerance: 1e-4, max_wall_s: 0,
 //            threads: 0, scaling: physical,   # or ipopt (Ipopt's gradient-based scaling)
+//            hessian: limited-memory,         # or exact (engine/optimal_control/collocation.h)
 //            ipopt: {mu_strategy: adaptive, acceptable_tol: 1, acceptable_iter: 10,
 //                    acceptable_obj_change_tol: 1e-4, acceptable_constr_viol_tol: 1e-4}}
 //

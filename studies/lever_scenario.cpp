@@ -214,12 +214,6 @@ LeverScenario loadLeverScenario(const std::string& path_or_name) {
                        "threads", "central_differences", "hessian", "ipopt"});
   readScenarioSolver(solver, sc.solver);
   solver.flag("central_differences", sc.central_differences);
-  if (YAML::Node n = solver.get("hessian")) {
-    const std::string hessian = r.text(n, "solver.hessian");
-    if (hessian != "exact" && hessian != "limited-memory")
-      r.fail("solver.hessian", "= '" + hessian + "': expected exact or limited-memory");
-    sc.exact_hessian = hessian == "exact";
-  }
   return sc;
 }
 
@@ -233,7 +227,6 @@ engine::CollocationOptions leverSolverOptions(const LeverScenario& sc) {
   engine::CollocationOptions options = sc.solver.collocationOptions();
   options.dynamics_jacobian = sc.central_differences ? engine::DynamicsJacobian::CentralDifferences
                                                      : engine::DynamicsJacobian::Exact;
-  options.exact_hessian = sc.exact_hessian;
   return options;
 }
 

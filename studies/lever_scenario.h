@@ -92,7 +92,6 @@ struct LeverScenario {
 
   ScenarioSolver solver;
   bool central_differences = false;
-  bool exact_hessian = false;
 };
 
 /// Reads a lever scenario file, or the built-in one by name ("lever"). Throws ScenarioError naming

@@ -88,6 +88,7 @@ struct ScenarioSolver {
   double max_wall_s = 0.0;             ///< 0: none
   int threads = 1;                     ///< collocation worker threads; 0: one per core
   std::map<std::string, std::string> ipopt_options;  ///< further Ipopt options, as text
+  bool exact_hessian = false;  ///< hessian: exact (CollocationOptions::exact_hessian)
 
   /// Collocation options with these settings, the others at their defaults.
   engine::CollocationOptions collocationOptions() const {
@@ -98,12 +99,14 @@ struct ScenarioSolver {
     options.ipopt.max_wall_s = max_wall_s;
     options.ipopt.extra = ipopt_options;
     options.threads = threads;
+    options.exact_hessian = exact_hessian;
     return options;
   }
 };
 
 /// Reads the ScenarioSolver keys of a solver section (max_iterations, tolerance,
-/// constraint_tolerance, max_wall_s, threads, ipopt); the section's own keys are the caller's.
+/// constraint_tolerance, max_wall_s, threads, hessian, ipopt); the section's own keys are the
+/// caller's.
 inline void readScenarioSolver(const ScenarioFields& solver, ScenarioSolver& out) {
   const ScenarioReader& r = solver.reader();
   solver.positiveInt("max_iterations", out.max_iterations);
@@ -114,6 +117,12 @@ inline void readScenarioSolver(const ScenarioFields& solver, ScenarioSolver& out
     out.threads = r.integer(n, solver.field("threads"));
     if (out.threads < 0)
       r.fail(solver.field("threads"), "= " + std::to_string(out.threads) + ": must be >= 0");
+  }
+  if (YAML::Node n = solver.get("hessian")) {
+    const std::string hessian = r.text(n, solver.field("hessian"));
+    if (hessian != "exact" && hessian != "limited-memory")
+      r.fail(solver.field("hessian"), "= '" + hessian + "': expected exact or limited-memory");
+    out.exact_hessian = hessian == "exact";
   }
   if (YAML::Node ipopt = solver.get("ipopt"))
     readIpoptOptions(r, ipopt, solver.field("ipopt"), out.ipopt_options);

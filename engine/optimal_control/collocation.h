@@ -28,9 +28,8 @@ struct CollocationOptions {
   IpoptOptions ipopt;
   DynamicsJacobian dynamics_jacobian = DynamicsJacobian::Exact;
   /// Give Ipopt the Hessian of the Lagrangian (the dynamics rows' by central differences of the
-  /// twin's exact first derivatives, exact goals and kinematics) instead of its limited-memory
-  /// approximation. Fixed duration only: with a free final time makeCollocationNlp refuses it
-  /// (std::invalid_argument).
+  /// twin's exact first derivatives, exact goals and kinematics; a free duration's row by
+  /// differences in T of the Lagrangian's gradient) instead of its limited-memory approximation.
   bool exact_hessian = false;
   /// Scale the NLP by the physics instead of Ipopt's gradient-based scaling: each variable and row
   /// by its kind's size (q 1, u 1 / 10 rad/s, udot 1 / 100 rad/s^2, tau and the dynamics and

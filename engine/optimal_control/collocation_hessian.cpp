@@ -27,6 +27,9 @@ void CollocationNlp::hessianPattern(std::vector<int>& rows, std::vector<int>& co
     for (int p = 0; p + 1 < points_; ++p)
       for (int i = 0; i < nf_; ++i) add(var(p + 1, kTau, i), var(p, kTau, i));
   }
+  if (free_time_) {
+    for (int j = 0; j <= timeVariable(); ++j) add(timeVariable(), j);
+  }
 }
 
 void CollocationNlp::hessianValues(const double* x, double sigma, const double* lambda, double* v) {
@@ -55,6 +58,39 @@ void CollocationNlp::hessianValues(const double* x, double sigma, const double* 
       for (int i = 0; i < nf_; ++i)
         *out++ = neighbour_goal_->neighbourTorqueHessian(x, p, i, sigma);
   }
+  if (free_time_) {
+    const size_t offset = static_cast<size_t>(points_) * block +
+                          (neighbour_goal_ ? static_cast<size_t>(points_ - 1) * nf_ : 0);
+    durationCurvature(x, sigma, lambda, v + offset);
+  }
+}
+
+void CollocationNlp::lagrangianGradient(const double* x, double sigma, const double* lambda,
+                                        double* out) {
+  objectiveGradient(x, out);
+  for (int j = 0; j < numVariables(); ++j) out[j] *= sigma;
+  if (free_time_) out[timeVariable()] = 0.0;
+  jacobian_scratch_.resize(pattern_rows_.size());
+  jacobianValues(x, jacobian_scratch_.data());
+  for (size_t k = 0; k < pattern_rows_.size(); ++k)
+    out[pattern_cols_[k]] += lambda[pattern_rows_[k]] * jacobian_scratch_[k];
+}
+
+void CollocationNlp::durationCurvature(const double* x, double sigma, const double* lambda,
+                                       double* out) {
+  const int n = numVariables(), t = timeVariable();
+  const double T = duration(x), step = 1e-4 * (1.0 + T);
+  std::vector<double>& xt = x_duration_;
+  xt.assign(x, x + n);
+  std::vector<double> plus(n), minus(n);
+  xt[t] = T + step;
+  lagrangianGradient(xt.data(), sigma, lambda, plus.data());
+  const double f_plus = objective(xt.data());
+  xt[t] = T - step;
+  lagrangianGradient(xt.data(), sigma, lambda, minus.data());
+  const double f_minus = objective(xt.data());
+  for (int j = 0; j < n; ++j) out[j] = (plus[j] - minus[j]) / (2.0 * step);
+  out[t] += sigma * (f_plus - 2.0 * objective(x) + f_minus) / (step * step);
 }
 
 double CollocationNlp::weightedResidual(Workspace& w, const double* x, int p,

@@ -40,12 +40,6 @@ CollocationNlp::CollocationNlp(const AvatarSystem& avatar, OcpProblem problem,
                                 std::to_string(p_.duration_s) + ") <= max_duration_s (" +
                                 std::to_string(p_.max_duration_s) + ")");
   }
-  if (free_time_ && options_.exact_hessian) {
-    throw std::invalid_argument(
-        "CollocationOptions.exact_hessian: the exact Hessian is not available with a free final "
-        "time (OcpProblem.max_duration_s = " +
-        std::to_string(p_.max_duration_s) + "); use the limited-memory approximation");
-  }
   if (p_.intervals < 1) throw std::invalid_argument("OcpProblem.intervals must be at least 1");
   if (p_.free_dofs.empty()) throw std::invalid_argument("OcpProblem.free_dofs is empty");
   transcription_ = makeTranscription(p_.transcription, p_.interpolate_torque_midpoints);
@@ -69,8 +63,9 @@ CollocationNlp::CollocationNlp(const AvatarSystem& avatar, OcpProblem problem,
   if (!(p_.smooth_abs_epsilon > 0.0))
     throw std::invalid_argument("OcpProblem.smooth_abs_epsilon must be positive");
   if (!(p_.positive_work_efficiency > 0.0) || !(p_.negative_work_efficiency > 0.0))
-    throw std::invalid_argument("OcpProblem.positive_work_efficiency and negative_work_efficiency "
-                                "must be positive");
+    throw std::invalid_argument(
+        "OcpProblem.positive_work_efficiency and negative_work_efficiency "
+        "must be positive");
 
   ppi_ = transcription_->pointsPerInterval();
   points_ = p_.intervals * ppi_ + 1;
@@ -427,10 +422,9 @@ void CollocationNlp::makeGoals() {
   const std::vector<double> heat(heat_.data(), heat_.data() + nf_);
   goals_.push_back(std::make_unique<EffortGoal>(p_.effort_weight, l, is_global_, scale));
   goals_.push_back(std::make_unique<ResidualGoal>(p_.residual_weight, l, is_global_));
-  goals_.push_back(std::make_unique<MetabolicGoal>(p_.metabolic_weight, l, is_global_, heat,
-                                                   p_.basal_rate_W, p_.smooth_abs_epsilon,
-                                                   p_.positive_work_efficiency,
-                                                   p_.negative_work_efficiency));
+  goals_.push_back(std::make_unique<MetabolicGoal>(
+      p_.metabolic_weight, l, is_global_, heat, p_.basal_rate_W, p_.smooth_abs_epsilon,
+      p_.positive_work_efficiency, p_.negative_work_efficiency));
   goals_.push_back(
       std::make_unique<JointDisplacementGoal>(p_.displacement_weight, l, is_global_, neutral_));
   goals_.push_back(std::make_unique<DiscomfortGoal>(p_.discomfort_weight, l, is_global_, range_,

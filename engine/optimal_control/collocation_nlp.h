@@ -62,7 +62,8 @@ class CollocationNlp : public NlpProblem {
   bool scaling(double& objective, Eigen::VectorXd& x, Eigen::VectorXd& g) const override;
 
   /// Per collocation point: the (q, u) lower triangle, udot x q, (tau_i, u_i) and (tau_i, tau_i);
-  /// then (tau at p + 1, tau at p) of the same DOF when the torque rate is a goal.
+  /// then (tau at p + 1, tau at p) of the same DOF when the torque rate is a goal; then, with a
+  /// free final time, the duration's whole row (T, j), j <= T.
   void hessianPattern(std::vector<int>& rows, std::vector<int>& cols) const override;
 
   /// The Hessian of the Lagrangian. Dynamics rows: central differences of the twin's exact
@@ -70,7 +71,8 @@ class CollocationNlp : public NlpProblem {
   /// differences of lambda^T ID, and differences of M(q) lambda for the udot x q block; ID is
   /// linear in udot); the goals' closed forms; kinematic rows from the point and
   /// angular Jacobians; the strength rows from the twin's exact second derivatives of the
-  /// strength surfaces. The defects, periodicity and average speeds are linear at a fixed duration.
+  /// strength surfaces. The defects, periodicity and average speeds are linear at a fixed duration;
+  /// a free duration's row comes from durationCurvature.
   void hessianValues(const double* x, double sigma, const double* lambda, double* v) override;
 
   /// Solution trajectory from the variables.
@@ -188,6 +190,16 @@ class CollocationNlp : public NlpProblem {
   /// along each free q and u.
   void differencedExactCurvature(Workspace& w, const double* x, int p, double T,
                                  const double* lambda) const;
+
+  /// sigma grad f + J^T lambda at x, leaving out the objective's derivative by the duration.
+  void lagrangianGradient(const double* x, double sigma, const double* lambda, double* out);
+
+  /// With a free final time, the Hessian's duration row (T, j), j <= T: central differences in T
+  /// (step 1e-4 (1 + T)) of the Lagrangian's gradient, and for (T, T) of the Jacobian's duration
+  /// column plus the objective's second difference. T enters the defects' and quadrature weights'
+  /// coefficients, polynomials of low degree in T, and the times of time-dependent loads and
+  /// targets.
+  void durationCurvature(const double* x, double sigma, const double* lambda, double* out);
 
   /// Point targets and point bounds at point p: their Jacobians' products and the position
   /// curvature of AvatarSystem::pointPositionCurvature.
@@ -326,7 +338,7 @@ class CollocationNlp : public NlpProblem {
 
   int first_speed_row_ = 0, num_rows_ = 0;
 
-  std::vector<double> cached_x_, cached_residual_, x_perturbed_;
+  std::vector<double> cached_x_, cached_residual_, x_perturbed_, x_duration_, jacobian_scratch_;
 
   std::vector<int> target_rows_;  ///< first constraint row of each target
 };

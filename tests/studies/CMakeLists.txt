@@ -6,6 +6,8 @@ dhsim_add_test(dhsim_studies_tests
     solution_verification_test.cpp
     lever_command_test.cpp
     gait_command_test.cpp
+    gait_hessian_test.cpp
+    ../engine/optimal_control/collocation_fixtures.cpp
     stick_figure_plot_test.cpp
     posture_command_test.cpp
     zone_differentiation_test.cpp

@@ -126,9 +126,9 @@ Eigen::MatrixXd hessianOf(engine::NlpProblem& nlp, const Eigen::VectorXd& x, dou
   return h;
 }
 
-Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
-                                               double sigma, const Eigen::VectorXd& lambda,
-                                               double step) {
+Eigen::VectorXd lagrangianGradientDifference(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
+                                             double sigma, const Eigen::VectorXd& lambda,
+                                             int variable, double step) {
   const int n = nlp.numVariables();
   std::vector<int> rows, cols;
   nlp.jacobianPattern(rows, cols);
@@ -141,14 +141,20 @@ Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Ei
     for (size_t k = 0; k < rows.size(); ++k) g[cols[k]] += lambda[rows[k]] * values[k];
     return g;
   };
+  const double h = step * (1.0 + std::abs(x[variable]));
+  Eigen::VectorXd xp = x, xm = x;
+  xp[variable] += h;
+  xm[variable] -= h;
+  return (gradient(xp) - gradient(xm)) / (2.0 * h);
+}
+
+Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
+                                               double sigma, const Eigen::VectorXd& lambda,
+                                               double step) {
+  const int n = nlp.numVariables();
   Eigen::MatrixXd h(n, n);
-  for (int i = 0; i < n; ++i) {
-    const double h_i = step * (1.0 + std::abs(x[i]));
-    Eigen::VectorXd xp = x, xm = x;
-    xp[i] += h_i;
-    xm[i] -= h_i;
-    h.col(i) = (gradient(xp) - gradient(xm)) / (2.0 * h_i);
-  }
+  for (int i = 0; i < n; ++i)
+    h.col(i) = lagrangianGradientDifference(nlp, x, sigma, lambda, i, step);
   return 0.5 * (h + h.transpose());
 }
 

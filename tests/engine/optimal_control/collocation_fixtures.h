@@ -44,6 +44,12 @@ void expectGradientMatches(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
 Eigen::MatrixXd hessianOf(engine::NlpProblem& nlp, const Eigen::VectorXd& x, double sigma,
                           const Eigen::VectorXd& lambda);
 
+/// Central differences along x[variable] (step `step` (1 + |x[variable]|)) of
+/// sigma grad f + J^T lambda: one column of the Hessian of the Lagrangian, not symmetrized.
+Eigen::VectorXd lagrangianGradientDifference(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
+                                             double sigma, const Eigen::VectorXd& lambda,
+                                             int variable, double step);
+
 /// Central differences (step `step` (1 + |x_i|)) of sigma grad f + J^T lambda, symmetrized.
 Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
                                                double sigma, const Eigen::VectorXd& lambda,

@@ -24,6 +24,7 @@ namespace {
 using test::expectGradientMatches;
 using test::expectJacobianMatches;
 using test::hessianOf;
+using test::lagrangianGradientDifference;
 using test::lagrangianHessianByDifferences;
 using test::noGravity;
 using test::unitMassSlider;
@@ -158,6 +159,12 @@ TEST(CollocationProblem, FreeFinalTimeBalancesTimeAgainstEffort) {
   EXPECT_NEAR(s.trajectory.time_s().back(), s.duration_s, 1e-12);
   EXPECT_NEAR(s.goals.at("final_time"), T, 1e-5);
   EXPECT_NEAR(s.goals.at("effort"), 12.0 / (T * T * T), 1e-5);
+  // The same optimum with the exact Hessian, whose duration row comes from differences in T.
+  o.exact_hessian = true;
+  const OcpSolution newton = solveCollocation(slider, p, o);
+  ASSERT_TRUE(newton.success) << newton.message;
+  EXPECT_NEAR(newton.duration_s, T, 1e-5);
+  EXPECT_LT(newton.iterations, s.iterations);
 
   // With a time-varying load the dynamics depend on the duration too.
   AvatarSystem loaded(unitMassSlider(), Conversion::PerDof, noGravity());
@@ -166,6 +173,15 @@ TEST(CollocationProblem, FreeFinalTimeBalancesTimeAgainstEffort) {
   auto with_load = makeCollocationNlp(loaded, p, exactDerivatives());
   expectJacobianMatches(*with_load, "free final time, time-varying load",
                         randomVariables(*with_load, 6, 1.7));
+  auto exact_with_load = makeCollocationNlp(loaded, p, exactHessian());
+  const Eigen::VectorXd y = randomVariables(*exact_with_load, 7, 1.7);
+  std::mt19937 rng(8);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::VectorXd lambda(exact_with_load->numConstraints());
+  for (int j = 0; j < lambda.size(); ++j) lambda[j] = normal(rng);
+  test::expectEntriesMatch(hessianOf(*exact_with_load, y, 0.7, lambda),
+                           lagrangianHessianByDifferences(*exact_with_load, y, 0.7, lambda, 1e-5),
+                           1e-5, 1e-5, "free final time, time-varying load: Hessian");
 }
 
 /// A 1 kg mass on a vertical slider in the global branch held still for 1 s under gravity.
@@ -272,11 +288,11 @@ TEST(CollocationProblem, PhysicalScalingSolvesTheSameProblem) {
   EXPECT_FALSE(makeCollocationNlp(arm, p, exactHessian())->scaling(f, sx, sg));
   ASSERT_TRUE(nlp->scaling(f, sx, sg));
   const double torque = 0.1 * arm.bodyWeight_N();  // no strength model: 0.1 x body weight x 1 m
-  EXPECT_DOUBLE_EQ(sx[0], 1.0);                       // q of the shoulder at point 0
-  EXPECT_DOUBLE_EQ(sx[2], 0.1);                       // its u
-  EXPECT_DOUBLE_EQ(sx[4], 0.01);                      // its udot
-  EXPECT_DOUBLE_EQ(sx[6], 1.0 / torque);              // its tau
-  EXPECT_DOUBLE_EQ(sg[0], 1.0 / torque);              // its dynamics row
+  EXPECT_DOUBLE_EQ(sx[0], 1.0);                    // q of the shoulder at point 0
+  EXPECT_DOUBLE_EQ(sx[2], 0.1);                    // its u
+  EXPECT_DOUBLE_EQ(sx[4], 0.01);                   // its udot
+  EXPECT_DOUBLE_EQ(sx[6], 1.0 / torque);           // its tau
+  EXPECT_DOUBLE_EQ(sg[0], 1.0 / torque);           // its dynamics row
   const OcpSolution plain = solveCollocation(arm, p, exactHessian());
   const OcpSolution scaled = solveCollocation(arm, p, physical);
   ASSERT_TRUE(plain.success) << plain.message;
@@ -406,44 +422,65 @@ TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
   p.strength_limits = true;
   CollocationOptions exact;
   exact.exact_hessian = true;
-  auto nlp = makeCollocationNlp(avatar, p, exact);
-  ASSERT_TRUE(nlp->hasHessian());
-  // A posture inside the joint limits, moderate speeds, accelerations and torques.
-  const Eigen::VectorXd unit = randomVariables(*nlp, 21);
-  Eigen::VectorXd x = unit;
-  const int nf = 4;
-  for (int k = 0; k < x.size() / (4 * nf); ++k) {
-    for (int i = 0; i < nf; ++i) {
-      x[(k * 4 + 0) * nf + i] = 0.3 + 0.2 * unit[(k * 4 + 0) * nf + i];
-      x[(k * 4 + 3) * nf + i] = 10.0 * unit[(k * 4 + 3) * nf + i];
+  // Fixed, then free final time (the duration's row: the time-dependent targets and tracking, the
+  // quadrature and the defects' coefficients).
+  for (const bool free_time : {false, true}) {
+    SCOPED_TRACE(free_time ? "free final time" : "fixed duration");
+    if (free_time) {
+      p.min_duration_s = 0.5;
+      p.max_duration_s = 1.5;
     }
-  }
-  std::mt19937 rng(4);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const int dynamics_rows = nlp->numVariables() / (4 * nf) * nf;  // nf per collocation point
-  // (sigma, multipliers on the dynamics rows, on the others, tolerance, step of this check): the
-  // goals and the kinematic and strength rows are exact up to the differences of this check (the
-  // goals' gradient is analytic, so a small step; the Jacobian's rows need a larger one against
-  // its rounding); the dynamics curvature comes from central differences of the twin's exact
-  // gradient, O(h^2).
-  const std::tuple<double, bool, bool, double, double> cases[] = {{1.0, false, false, 1e-6, 1e-6},
-                                                                  {0.0, false, true, 1e-5, 1e-4},
-                                                                  {0.0, true, false, 1e-5, 1e-4}};
-  for (const auto& [sigma, on_dynamics, on_others, tolerance, step] : cases) {
-    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nlp->numConstraints());
-    for (int j = 0; j < lambda.size(); ++j) {
-      if (j < dynamics_rows ? on_dynamics : on_others) lambda[j] = normal(rng);
+    auto nlp = makeCollocationNlp(avatar, p, exact);
+    ASSERT_TRUE(nlp->hasHessian());
+    // A posture inside the joint limits, moderate speeds, accelerations and torques.
+    const Eigen::VectorXd unit = randomVariables(*nlp, 21, free_time ? 0.9 : 0.0);
+    Eigen::VectorXd x = unit;
+    const int nf = 4;
+    for (int k = 0; k < x.size() / (4 * nf); ++k) {
+      for (int i = 0; i < nf; ++i) {
+        x[(k * 4 + 0) * nf + i] = 0.3 + 0.2 * unit[(k * 4 + 0) * nf + i];
+        x[(k * 4 + 3) * nf + i] = 10.0 * unit[(k * 4 + 3) * nf + i];
+      }
     }
-    const Eigen::MatrixXd given = hessianOf(*nlp, x, sigma, lambda);
-    const Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*nlp, x, sigma, lambda, step);
-    const Eigen::ArrayXXd error =
-        (given - numeric).array().abs() / (tolerance * (1.0 + numeric.array().abs()));
-    Eigen::Index r = 0, c = 0;
-    EXPECT_LT(error.maxCoeff(&r, &c), 1.0)
-        << "sigma " << sigma << (on_dynamics ? ", dynamics rows" : "")
-        << (on_others ? ", other rows" : "") << ": entry (" << r << ", " << c << ") " << given(r, c)
-        << " vs " << numeric(r, c);
-    EXPECT_GT(given.cwiseAbs().maxCoeff(), 10.0 * tolerance);  // not trivially zero
+    std::mt19937 rng(4);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const int dynamics_rows = nlp->numVariables() / (4 * nf) * nf;  // nf per collocation point
+    // (sigma, multipliers on the dynamics rows, on the others, tolerance, step of this check): the
+    // goals and the kinematic and strength rows are exact up to the differences of this check (the
+    // goals' gradient is analytic, so a small step; the Jacobian's rows need a larger one against
+    // its rounding); the dynamics curvature comes from central differences of the twin's exact
+    // gradient, O(h^2).
+    const std::tuple<double, bool, bool, double, double> cases[] = {{1.0, false, false, 1e-6, 1e-6},
+                                                                    {0.0, false, true, 1e-5, 1e-4},
+                                                                    {0.0, true, false, 1e-5, 1e-4}};
+    for (const auto& [sigma, on_dynamics, on_others, tolerance, step] : cases) {
+      Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nlp->numConstraints());
+      for (int j = 0; j < lambda.size(); ++j) {
+        if (j < dynamics_rows ? on_dynamics : on_others) lambda[j] = normal(rng);
+      }
+      const Eigen::MatrixXd given = hessianOf(*nlp, x, sigma, lambda);
+      Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*nlp, x, sigma, lambda, step);
+      if (free_time) {
+        // The objective's derivative by the duration is itself a difference (step 1e-6), too
+        // rough to be differenced again along the other variables: the duration's row is checked
+        // against the differences along T alone, of the analytic gradient entries.
+        const int t = static_cast<int>(x.size()) - 1;
+        const Eigen::VectorXd by_T = lagrangianGradientDifference(*nlp, x, sigma, lambda, t, 1e-3);
+        numeric.row(t) = by_T.transpose();
+        numeric.col(t) = by_T;
+      }
+      const Eigen::ArrayXXd error =
+          (given - numeric).array().abs() / (tolerance * (1.0 + numeric.array().abs()));
+      Eigen::Index r = 0, c = 0;
+      EXPECT_LT(error.maxCoeff(&r, &c), 1.0)
+          << "sigma " << sigma << (on_dynamics ? ", dynamics rows" : "")
+          << (on_others ? ", other rows" : "") << ": entry (" << r << ", " << c << ") "
+          << given(r, c) << " vs " << numeric(r, c);
+      EXPECT_GT(given.cwiseAbs().maxCoeff(), 10.0 * tolerance);  // not trivially zero
+      if (free_time && (sigma != 0.0 || on_others)) {  // the dynamics rows do not involve T
+        EXPECT_GT(given.row(x.size() - 1).cwiseAbs().maxCoeff(), 10.0 * tolerance);
+      }
+    }
   }
   // Without the option the solver approximates the Hessian.
   EXPECT_FALSE(makeCollocationNlp(avatar, p, {})->hasHessian());
@@ -551,18 +588,6 @@ TEST(CollocationProblem, BadProblemsNameTheField) {
   bad.max_duration_s = 0.5;  // below duration_s = 1
   bad.min_duration_s = 0.1;
   expectMessage(bad, "max_duration_s");
-  bad = p;
-  bad.max_duration_s = 2.0;  // a free final time, with the exact Hessian asked for
-  bad.min_duration_s = 0.5;
-  CollocationOptions exact;
-  exact.exact_hessian = true;
-  EXPECT_NO_THROW(makeCollocationNlp(slider, bad, {}));
-  try {
-    makeCollocationNlp(slider, bad, exact);
-    ADD_FAILURE() << "the exact Hessian with a free final time was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("exact_hessian"), std::string::npos) << e.what();
-  }
   bad = p;
   bad.periodicity = {{"joint", "knee", 1.0}};
   expectMessage(bad, "periodicity[0].mirror_dof");
