@@ -254,8 +254,19 @@ GaitSolve solveGait(GaitSetup& setup, const engine::CollocationOptions& options,
   if (on_stage && sc.model == "full" && sc.guess != "compass") on_stage(sc.guess + " guess");
   GaitSolve out = prepareGaitGuess(setup, options);
   if (on_stage) on_stage("gait");
-  out.solution = engine::solveCollocation(*setup.avatar, setup.problem, options);
+  out.solution = engine::solveCollocation(
+      *setup.avatar, setup.problem, out.guess == "compass" ? options : warmStartOptions(options));
   return out;
+}
+
+engine::CollocationOptions warmStartOptions(const engine::CollocationOptions& options) {
+  engine::CollocationOptions warm = options;
+  const std::map<std::string, std::string> keep_in_place = {{"mu_init", "1e-4"},
+                                                            {"bound_mult_init_method", "mu-based"},
+                                                            {"bound_push", "1e-6"},
+                                                            {"bound_frac", "1e-6"}};
+  for (const auto& [name, value] : keep_in_place) warm.ipopt.extra.emplace(name, value);
+  return warm;
 }
 
 GaitScenario simplerGaitScenario(const GaitScenario& sc) {

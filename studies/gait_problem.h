@@ -47,7 +47,7 @@ struct GaitSetup {
   bool half_stride = true;
 };
 
-/// The solver options of a scenario (limited-memory Hessian: the duration is free).
+/// The solver options of a scenario (solver.hessian: limited-memory by default).
 engine::CollocationOptions gaitSolverOptions(const GaitScenario& sc);
 
 /// Builds the problem and its initial guess. Throws ScenarioError for a held DOF list that names
@@ -69,6 +69,13 @@ struct GaitSolve {
 /// duration. `on_stage` is told before each solve ("arms-held guess" or "sagittal guess", "gait").
 GaitSolve solveGait(GaitSetup& setup, const engine::CollocationOptions& options,
                     const std::function<void(const std::string& stage)>& on_stage = {});
+/// The options of the solve that starts from a simpler problem's solution: Ipopt's barrier
+/// starting small (mu_init 1e-4, bound multipliers mu / slack) and the guess moved off its bounds
+/// by 1e-6 only, so that the start is not pushed towards the middle of the joint ranges (from the
+/// arms hanging, elbows straight at their bound, the default start raised the arms). Options the
+/// scenario sets itself are kept.
+engine::CollocationOptions warmStartOptions(const engine::CollocationOptions& options);
+
 /// The guess part of solveGait alone (its `solution` left empty).
 GaitSolve prepareGaitGuess(GaitSetup& setup, const engine::CollocationOptions& options);
 /// The simpler problem a guess solves first: `guess: arms-held` the same with the arms

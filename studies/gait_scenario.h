@@ -31,8 +31,9 @@
 //   solver: {max_iterations: 6000, tolerance: 1e-4, constraint_tolerance: 1e-4, max_wall_s: 0,
 //            threads: 0, scaling: physical,   # or ipopt (Ipopt's gradient-based scaling)
 //            hessian: limited-memory,         # or exact (engine/optimal_control/collocation.h)
-//            ipopt: {mu_strategy: adaptive, acceptable_tol: 1, acceptable_iter: 10,
-//                    acceptable_obj_change_tol: 1e-4, acceptable_constr_viol_tol: 1e-4}}
+//            ipopt: {mu_strategy: adaptive, mu_oracle: loqo, acceptable_tol: 1,
+//                    acceptable_iter: 10, acceptable_obj_change_tol: 1e-4,
+//                    acceptable_constr_viol_tol: 1e-4}}
 //
 // Every field is optional; the defaults are the ones shown.
 
@@ -83,15 +84,17 @@ struct GaitScenario {
   double residual_weight = 1.0;
   double max_joint_speed = 15.0;
   double max_joint_acceleration = 300.0;
-  /// Ipopt's limited-memory Hessian (the exact one needs a fixed duration) reaches the optimum's
-  /// objective long before Ipopt's full tolerance: the acceptable level stops it once the
-  /// objective has changed by less than 1e-4 (relative) over 10 iterations, feasible to 1e-4.
+  /// Ipopt's limited-memory Hessian reaches the optimum's objective long before Ipopt's full
+  /// tolerance: the acceptable level stops it once the objective has changed by less than 1e-4
+  /// (relative) over 10 iterations, feasible to 1e-4. The adaptive barrier parameter by LOQO's
+  /// rule (Ipopt's quality function costs extra linear solves in every iteration).
   ScenarioSolver solver{6000,
                         1e-4,
                         1e-4,
                         0.0,
                         0,
                         {{"mu_strategy", "adaptive"},
+                         {"mu_oracle", "loqo"},
                          {"acceptable_tol", "1"},
                          {"acceptable_iter", "10"},
                          {"acceptable_obj_change_tol", "1e-4"},

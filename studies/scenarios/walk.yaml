@@ -36,8 +36,10 @@ solver:
   constraint_tolerance: 1.0e-4
   threads: 0
   scaling: physical
-  # The limited-memory Hessian (the exact one needs a fixed duration) reaches the optimum's
-  # objective long before Ipopt's full tolerance: the acceptable level stops the solve once the
-  # objective has changed by less than 1e-4 (relative) over 10 iterations, feasible to 1e-4.
-  ipopt: {mu_strategy: adaptive, acceptable_tol: 1, acceptable_iter: 10,
+  # The limited-memory Hessian (the exact one took more iterations, README "Walking") reaches the
+  # optimum's objective long before Ipopt's full tolerance: the acceptable level stops the solve
+  # once the objective has changed by less than 1e-4 (relative) over 10 iterations, feasible to
+  # 1e-4. The barrier parameter follows LOQO's rule, which needs no extra linear solve per
+  # iteration (Ipopt's quality function spent most of each iteration in them).
+  ipopt: {mu_strategy: adaptive, mu_oracle: loqo, acceptable_tol: 1, acceptable_iter: 10,
           acceptable_obj_change_tol: 1.0e-4, acceptable_constr_viol_tol: 1.0e-4}

@@ -38,7 +38,7 @@ nlohmann::json readJson(const std::filesystem::path& path) {
   return nlohmann::json::parse(is);
 }
 
-/// The sagittal walk at 1.34 m/s, 15 intervals over half a stride (773 iterations; 10 take 2,211),
+/// The sagittal walk at 1.34 m/s, 15 intervals over half a stride (872 iterations),
 /// with the `solver` section given (one collocation thread: ctest runs two tests at once).
 std::string sagittalScenario(const std::filesystem::path& dir,
                              const std::string& solver = "{threads: 1}") {
@@ -139,6 +139,18 @@ TEST(GaitGuess, ArmsHeldFirstHoldsEveryArmDofAndCarriesTheRestOver) {
     EXPECT_NEAR(carried.value(r, 0), 0.4 - 0.2 * r, 1e-12);
     EXPECT_EQ(carried.value(r, 1), 0.3 + r);
   }
+}
+
+TEST(GaitGuess, TheSolveFromASimplerSolutionStartsAtItWithASmallBarrier) {
+  dhsim::engine::CollocationOptions options;
+  options.ipopt.extra = {{"mu_strategy", "adaptive"}, {"bound_push", "0.01"}};
+  const dhsim::engine::CollocationOptions warm = dhsim::studies::warmStartOptions(options);
+  EXPECT_EQ(warm.ipopt.extra.at("mu_strategy"), "adaptive");
+  EXPECT_EQ(warm.ipopt.extra.at("bound_push"), "0.01");  // the scenario's own value stays
+  EXPECT_EQ(warm.ipopt.extra.at("mu_init"), "1e-4");
+  EXPECT_EQ(warm.ipopt.extra.at("bound_mult_init_method"), "mu-based");
+  EXPECT_EQ(warm.ipopt.extra.at("bound_frac"), "1e-6");
+  EXPECT_EQ(options.ipopt.extra.size(), 2u);
 }
 
 TEST(GaitCommand, MetabolicRateChargesPositiveAndNegativeWorkByTheirEfficiencies) {
