@@ -29,7 +29,8 @@ void GaitSolve(benchmark::State& bm, const std::string& scenario) {
     bm.counters["guess_iterations"] = guess.guess_iterations;
     auto nlp = dhsim::engine::makeCollocationNlp(*setup.avatar, setup.problem, options);
     dhsim::bench::TimedNlp timed(*nlp);
-    const dhsim::engine::IpoptResult r = dhsim::engine::solveWithIpopt(timed, options.ipopt);
+    const dhsim::engine::IpoptResult r = dhsim::engine::solveWithIpopt(
+        timed, dhsim::studies::gaitStageOptions(guess, options).ipopt);
     const double ours = timed.callbacks_s();
     dhsim::bench::reportSolve(bm, timed, r, *nlp);
     bm.counters["cost_of_transport"] = r.objective;

@@ -254,9 +254,14 @@ GaitSolve solveGait(GaitSetup& setup, const engine::CollocationOptions& options,
   if (on_stage && sc.model == "full" && sc.guess != "compass") on_stage(sc.guess + " guess");
   GaitSolve out = prepareGaitGuess(setup, options);
   if (on_stage) on_stage("gait");
-  out.solution = engine::solveCollocation(
-      *setup.avatar, setup.problem, out.guess == "compass" ? options : warmStartOptions(options));
+  out.solution =
+      engine::solveCollocation(*setup.avatar, setup.problem, gaitStageOptions(out, options));
   return out;
+}
+
+engine::CollocationOptions gaitStageOptions(const GaitSolve& guess,
+                                            const engine::CollocationOptions& options) {
+  return guess.guess == "compass" ? options : warmStartOptions(options);
 }
 
 engine::CollocationOptions warmStartOptions(const engine::CollocationOptions& options) {

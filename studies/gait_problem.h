@@ -76,6 +76,11 @@ GaitSolve solveGait(GaitSetup& setup, const engine::CollocationOptions& options,
 /// scenario sets itself are kept.
 engine::CollocationOptions warmStartOptions(const engine::CollocationOptions& options);
 
+/// The options of solveGait's gait solve after the guess `guess`: warmStartOptions when it
+/// started from a simpler problem's solution, `options` from the compass guess.
+engine::CollocationOptions gaitStageOptions(const GaitSolve& guess,
+                                            const engine::CollocationOptions& options);
+
 /// The guess part of solveGait alone (its `solution` left empty).
 GaitSolve prepareGaitGuess(GaitSetup& setup, const engine::CollocationOptions& options);
 /// The simpler problem a guess solves first: `guess: arms-held` the same with the arms

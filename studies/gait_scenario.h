@@ -87,7 +87,7 @@ struct GaitScenario {
   /// Ipopt's limited-memory Hessian reaches the optimum's objective long before Ipopt's full
   /// tolerance: the acceptable level stops it once the objective has changed by less than 1e-4
   /// (relative) over 10 iterations, feasible to 1e-4. The adaptive barrier parameter by LOQO's
-  /// rule (Ipopt's quality function costs extra linear solves in every iteration).
+  /// rule (README, "Walking": from the same guesses the quality function reached poorer optima).
   ScenarioSolver solver{6000,
                         1e-4,
                         1e-4,

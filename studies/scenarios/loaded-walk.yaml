@@ -12,7 +12,8 @@ model: full
 held: [neck_lower_flexion, neck_lower_bending, neck_lower_rotation, neck_upper_flexion,
        neck_upper_rotation, wrist_flexion_r, wrist_deviation_r, wrist_flexion_l, wrist_deviation_l]
 # The guess (README, "Walking"): the compass guess solved first with the arms held hanging, then
-# everything free from there, on 10 Hermite-Simpson intervals over the half stride. From the
+# everything free from there (starting at that gait with a small barrier), on 10 Hermite-Simpson
+# intervals over the half stride. From the
 # compass guess directly the arms ended raised above the shoulders (a balanced but unnatural
 # posture, a poorer local optimum); the sagittal guess and 20 intervals reached a 0.7 s stride
 # without double support.
@@ -39,7 +40,7 @@ solver:
   # The limited-memory Hessian (the exact one took more iterations, README "Walking") reaches the
   # optimum's objective long before Ipopt's full tolerance: the acceptable level stops the solve
   # once the objective has changed by less than 1e-4 (relative) over 10 iterations, feasible to
-  # 1e-4. The barrier parameter follows LOQO's rule, which needs no extra linear solve per
-  # iteration (Ipopt's quality function spent most of each iteration in them).
+  # 1e-4. The barrier parameter follows LOQO's rule: from the same guesses Ipopt's default
+  # quality function took the loaded walk to a 0.83 s stride in 6,182 iterations (README).
   ipopt: {mu_strategy: adaptive, mu_oracle: loqo, acceptable_tol: 1, acceptable_iter: 10,
           acceptable_obj_change_tol: 1.0e-4, acceptable_constr_viol_tol: 1.0e-4}
