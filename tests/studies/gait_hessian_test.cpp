@@ -32,12 +32,8 @@ TEST(GaitHessian, MatchesDifferencesOfTheLagrangianGradientWithContact) {
   Eigen::VectorXd lambda(nlp->numConstraints());
   for (int j = 0; j < lambda.size(); ++j) lambda[j] = normal(rng);
   const Eigen::MatrixXd given = dhsim::test::hessianOf(*nlp, x, 1.0, lambda);
-  Eigen::MatrixXd numeric = dhsim::test::lagrangianHessianByDifferences(*nlp, x, 1.0, lambda, 1e-6);
-  const int t = static_cast<int>(x.size()) - 1;
-  const Eigen::VectorXd by_T =
-      dhsim::test::lagrangianGradientDifference(*nlp, x, 1.0, lambda, t, 1e-3);
-  numeric.row(t) = by_T.transpose();
-  numeric.col(t) = by_T;
+  const Eigen::MatrixXd numeric =
+      dhsim::test::freeTimeLagrangianHessianByDifferences(*nlp, x, 1.0, lambda, 1e-6);
   dhsim::test::expectEntriesMatch(given, numeric, 1e-4, 1e-4, "sagittal gait");
 }
 

@@ -126,6 +126,10 @@ Eigen::MatrixXd hessianOf(engine::NlpProblem& nlp, const Eigen::VectorXd& x, dou
   return h;
 }
 
+namespace {
+
+/// Central differences along x[variable] (step `step` (1 + |x[variable]|)) of
+/// sigma grad f + J^T lambda: one column of the Hessian of the Lagrangian, not symmetrized.
 Eigen::VectorXd lagrangianGradientDifference(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
                                              double sigma, const Eigen::VectorXd& lambda,
                                              int variable, double step) {
@@ -148,6 +152,8 @@ Eigen::VectorXd lagrangianGradientDifference(engine::NlpProblem& nlp, const Eige
   return (gradient(xp) - gradient(xm)) / (2.0 * h);
 }
 
+}  // namespace
+
 Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
                                                double sigma, const Eigen::VectorXd& lambda,
                                                double step) {
@@ -156,6 +162,17 @@ Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Ei
   for (int i = 0; i < n; ++i)
     h.col(i) = lagrangianGradientDifference(nlp, x, sigma, lambda, i, step);
   return 0.5 * (h + h.transpose());
+}
+
+Eigen::MatrixXd freeTimeLagrangianHessianByDifferences(engine::NlpProblem& nlp,
+                                                       const Eigen::VectorXd& x, double sigma,
+                                                       const Eigen::VectorXd& lambda, double step) {
+  Eigen::MatrixXd h = lagrangianHessianByDifferences(nlp, x, sigma, lambda, step);
+  const int t = static_cast<int>(x.size()) - 1;
+  const Eigen::VectorXd by_T = lagrangianGradientDifference(nlp, x, sigma, lambda, t, 1e-3);
+  h.row(t) = by_T.transpose();
+  h.col(t) = by_T;
+  return h;
 }
 
 }  // namespace dhsim::test

@@ -44,15 +44,17 @@ void expectGradientMatches(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
 Eigen::MatrixXd hessianOf(engine::NlpProblem& nlp, const Eigen::VectorXd& x, double sigma,
                           const Eigen::VectorXd& lambda);
 
-/// Central differences along x[variable] (step `step` (1 + |x[variable]|)) of
-/// sigma grad f + J^T lambda: one column of the Hessian of the Lagrangian, not symmetrized.
-Eigen::VectorXd lagrangianGradientDifference(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
-                                             double sigma, const Eigen::VectorXd& lambda,
-                                             int variable, double step);
-
 /// Central differences (step `step` (1 + |x_i|)) of sigma grad f + J^T lambda, symmetrized.
 Eigen::MatrixXd lagrangianHessianByDifferences(engine::NlpProblem& nlp, const Eigen::VectorXd& x,
                                                double sigma, const Eigen::VectorXd& lambda,
                                                double step);
+
+/// lagrangianHessianByDifferences for a free final time (the last variable): the duration's row
+/// and column from differences along T alone (step 1e-3 (1 + T)) of the analytic gradient
+/// entries. The objective's derivative by T is itself a difference (step 1e-6), too rough to be
+/// differenced again along the other variables.
+Eigen::MatrixXd freeTimeLagrangianHessianByDifferences(engine::NlpProblem& nlp,
+                                                       const Eigen::VectorXd& x, double sigma,
+                                                       const Eigen::VectorXd& lambda, double step);
 
 }  // namespace dhsim::test

@@ -23,8 +23,8 @@ namespace {
 
 using test::expectGradientMatches;
 using test::expectJacobianMatches;
+using test::freeTimeLagrangianHessianByDifferences;
 using test::hessianOf;
-using test::lagrangianGradientDifference;
 using test::lagrangianHessianByDifferences;
 using test::noGravity;
 using test::unitMassSlider;
@@ -459,16 +459,9 @@ TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
         if (j < dynamics_rows ? on_dynamics : on_others) lambda[j] = normal(rng);
       }
       const Eigen::MatrixXd given = hessianOf(*nlp, x, sigma, lambda);
-      Eigen::MatrixXd numeric = lagrangianHessianByDifferences(*nlp, x, sigma, lambda, step);
-      if (free_time) {
-        // The objective's derivative by the duration is itself a difference (step 1e-6), too
-        // rough to be differenced again along the other variables: the duration's row is checked
-        // against the differences along T alone, of the analytic gradient entries.
-        const int t = static_cast<int>(x.size()) - 1;
-        const Eigen::VectorXd by_T = lagrangianGradientDifference(*nlp, x, sigma, lambda, t, 1e-3);
-        numeric.row(t) = by_T.transpose();
-        numeric.col(t) = by_T;
-      }
+      const Eigen::MatrixXd numeric =
+          free_time ? freeTimeLagrangianHessianByDifferences(*nlp, x, sigma, lambda, step)
+                    : lagrangianHessianByDifferences(*nlp, x, sigma, lambda, step);
       const Eigen::ArrayXXd error =
           (given - numeric).array().abs() / (tolerance * (1.0 + numeric.array().abs()));
       Eigen::Index r = 0, c = 0;
