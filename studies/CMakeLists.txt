@@ -43,6 +43,10 @@ add_library(dhsim_studies
   scenario_posture.cpp
   simulation_scenario.cpp
   simulate_command.cpp
+  boundary_avatars.cpp
+  sweep_file.cpp
+  sweep_runner.cpp
+  sweep_command.cpp
   solution_verification.cpp
   plplot_page.cpp
   stick_figure_plot.cpp

@@ -16,6 +16,7 @@
 #include "studies/posture_command.h"
 #include "studies/reach_command.h"
 #include "studies/simulate_command.h"
+#include "studies/sweep_command.h"
 #include "studies/verify_command.h"
 
 namespace dhsim::studies {
@@ -47,6 +48,7 @@ struct CommandLine::Impl {
   SimulateCommandOptions simulate;
   PhysiologyCommandOptions physiology;
   EnduranceCommandOptions endurance;
+  SweepCommandOptions sweep;
   LeverCommandOptions lever;
   GaitCommandOptions gait;
   MarchCommandOptions march;
@@ -60,6 +62,7 @@ struct CommandLine::Impl {
   CLI::App* simulate_cmd = nullptr;
   CLI::App* physiology_cmd = nullptr;
   CLI::App* endurance_cmd = nullptr;
+  CLI::App* sweep_cmd = nullptr;
   CLI::App* lever_cmd = nullptr;
   CLI::App* gait_cmd = nullptr;
   CLI::App* march_cmd = nullptr;
@@ -313,6 +316,19 @@ CommandLine::Impl::Impl() {
       ->required();
   fitness_cmd->add_flag("--quiet", fitness.quiet, "no progress lines on stderr");
 
+  sweep_cmd = app.add_subcommand(
+      "sweep",
+      "A study over the cases of a sweep file (avatars x equipment x conditions) on a pool of "
+      "worker processes: sweep.csv and sweep.json, one row per case");
+  sweep_cmd->add_option("--scenario", sweep.sweep_file, "sweep file (studies/sweep_file.h)")
+      ->required();
+  sweep_cmd->add_option("--out", sweep.out_dir, "sweep folder: cases/, sweep.csv, sweep.json")
+      ->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "cases run at once (default: the cores)")
+      ->check(documentedRange("sweep --jobs"));
+  sweep_cmd->add_flag("--resume", sweep.resume, "run only the cases not yet complete in --out");
+  sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress lines on stderr");
+
   ranges_cmd = app.add_subcommand(
       "ranges", "Print the documented range of every number dhsim reads (files and flags)");
   ranges_cmd->add_flag("--markdown", ranges_markdown,
@@ -358,6 +374,7 @@ int CommandLine::run(std::ostream& out, std::ostream& err) {
   if (*i.reach_cmd) return runReachCommand(i.reach, out, err);
   if (*i.posture_cmd) return runPostureCommand(i.posture, out, err);
   if (*i.endurance_cmd) return runEnduranceCommand(i.endurance, out, err);
+  if (*i.sweep_cmd) return runSweepCommand(i.sweep, out, err);
   return 2;
 }
 

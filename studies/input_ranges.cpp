@@ -255,6 +255,7 @@ const models::FieldRanges& commandLineRanges() {
            "x the built-in dynamic strength of every joint"},
           {"posture --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
           {"posture --target", "m", -10.0, 10.0, "each coordinate of a target, ground"},
+          {"sweep --jobs", "1", 1, 1024, "cases run at once"},
       });
   return ranges;
 }

@@ -23,5 +23,6 @@ dhsim_add_test(dhsim_studies_tests
     grasp_analysis_test.cpp
     result_folder_test.cpp
     input_ranges_test.cpp
+    sweep_test.cpp
   LIBS dhsim_studies dhsim_test_support nlohmann_json::nlohmann_json assimp::assimp)
 add_dependencies(dhsim_studies_tests dhsim)

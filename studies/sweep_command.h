@@ -1,0 +1,24 @@
+#pragma once
+// `dhsim sweep`: a study run over the cases of a sweep file (sweep_file.h) on a pool of local
+// worker processes, gathered into one table (sweep_runner.h).
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace dhsim::studies {
+
+struct SweepCommandOptions {
+  std::string sweep_file;                 ///< the sweep file
+  std::string out_dir;                    ///< the sweep folder
+  std::optional<int> jobs;                ///< cases run at once (default: the machine's cores)
+  bool resume = false;                    ///< run only the cases not yet complete in out_dir
+  bool quiet = false;                     ///< no progress lines on stderr
+  std::optional<std::string> executable;  ///< the dhsim that runs each case (default: this one)
+};
+
+/// Runs the command; returns the process exit code (0: every case ran, whether it succeeded or
+/// failed, and the table is written; 2: bad input; 1: the sweep itself failed).
+int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace dhsim::studies

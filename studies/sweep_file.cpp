@@ -1,0 +1,351 @@
+#include "studies/sweep_file.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "models/yaml_reader.h"
+#include "studies/simulation_scenario.h"
+
+namespace dhsim::studies {
+namespace {
+
+using Reader = models::YamlReader<SweepFileError>;
+
+/// Where a study keeps its avatar, and the names of its body fields.
+struct AvatarSection {
+  const char* key;
+  const char* stature;
+  const char* mass;
+  bool takes_body;  ///< false: sex and percentile only
+};
+
+AvatarSection avatarSection(const std::string& study) {
+  if (study == "march" || study == "fitness-test") return {"person", "stature_m", "mass_kg", true};
+  if (study == "lever") return {"avatar", "", "", false};
+  return {"avatar", "stature", "mass", true};
+}
+
+std::vector<std::string> splitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+/// True if `path` names a node of `root`; otherwise `missing` names the first part that is not
+/// there. (Node::reset walks the tree: assigning one node to another would write into it.)
+bool findPath(const YAML::Node& root, const std::string& path, std::string& missing) {
+  YAML::Node node = root;
+  std::string walked;
+  for (const std::string& part : splitPath(path)) {
+    walked = walked.empty() ? part : walked + "." + part;
+    if (part.empty()) {
+      missing = walked + " (an empty key)";
+      return false;
+    }
+    if (node.IsMap()) {
+      if (!node[part]) {
+        missing = walked;
+        return false;
+      }
+      node.reset(node[part]);
+    } else if (node.IsSequence()) {
+      size_t used = 0;
+      int index = -1;
+      try {
+        index = std::stoi(part, &used);
+      } catch (const std::exception&) {
+      }
+      if (used != part.size() || index < 0 || index >= static_cast<int>(node.size())) {
+        missing = walked + " (the list has " + std::to_string(node.size()) + " items)";
+        return false;
+      }
+      node.reset(node[index]);
+    } else {
+      missing = walked + " (inside a value)";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Replaces the node at an existing `path` of `root` with a copy of `value`.
+void setPath(YAML::Node root, const std::vector<std::string>& parts, size_t i,
+             const YAML::Node& value) {
+  const std::string& part = parts[i];
+  const bool last = i + 1 == parts.size();
+  if (root.IsMap()) {
+    if (last) {
+      root[part] = YAML::Clone(value);
+    } else {
+      setPath(root[part], parts, i + 1, value);
+    }
+  } else {
+    const int index = std::stoi(part);
+    if (last) {
+      root[index] = YAML::Clone(value);
+    } else {
+      setPath(root[index], parts, i + 1, value);
+    }
+  }
+}
+
+SweepAvatar readAvatar(const Reader& r, const YAML::Node& node, const std::string& field) {
+  r.checkKeys(node, field, {"sex", "percentile", "stature_m", "mass_kg"});
+  SweepAvatar a;
+  try {
+    const YAML::Node sex = r.child(node, field, "sex", true);
+    a.body.sex = models::parseSex(r.text(sex, field + ".sex"), field + ".sex");
+    const YAML::Node pct = node["percentile"], stature = node["stature_m"], mass = node["mass_kg"];
+    if (pct && (stature || mass)) r.fail(field, "percentile or stature_m and mass_kg, not both");
+    if (pct) {
+      a.percentile = r.integer(pct, field + ".percentile");
+      a.body = models::presetBody(a.body.sex, *a.percentile);
+      a.label = std::string(models::toString(a.body.sex)) + " p" + std::to_string(*a.percentile);
+    } else {
+      if (!stature || !mass) r.fail(field, "needs a percentile, or stature_m and mass_kg");
+      a.body.stature_m = r.number(stature, field + ".stature_m");
+      a.body.mass_kg = r.number(mass, field + ".mass_kg");
+      models::validateBodyDimensions(a.body);
+      char label[64];
+      std::snprintf(label, sizeof label, "%s %.2f m %.1f kg", models::toString(a.body.sex),
+                    a.body.stature_m, a.body.mass_kg);
+      a.label = label;
+    }
+  } catch (const std::invalid_argument& e) {
+    r.fail(field, e.what());
+  }
+  return a;
+}
+
+std::vector<SweepAvatar> readAvatars(const Reader& r, const YAML::Node& node,
+                                     const std::string& field) {
+  if (node.IsScalar()) {
+    if (node.Scalar() != "boundary")
+      r.fail(field, "'" + node.Scalar() + "': expected `boundary` or a list of avatars");
+    return boundaryAvatars();
+  }
+  if (!node.IsSequence()) r.fail(field, "expected `boundary` or a list of avatars");
+  std::vector<SweepAvatar> out;
+  for (size_t i = 0; i < node.size(); ++i)
+    out.push_back(readAvatar(r, node[i], Reader::index(field, i)));
+  return out;
+}
+
+/// Writes `avatar` into the study's avatar section of `scenario`, keeping its other fields.
+void applyAvatar(const Reader& r, YAML::Node scenario, const std::string& study,
+                 const SweepAvatar& avatar, const std::string& field) {
+  const AvatarSection s = avatarSection(study);
+  if (!avatar.percentile && !s.takes_body) {
+    r.fail(field, "avatar '" + avatar.label + "': the " + study +
+                      " study takes a sex and a percentile only");
+  }
+  if (!scenario[s.key] || !scenario[s.key].IsMap())
+    scenario[s.key] = YAML::Node(YAML::NodeType::Map);
+  YAML::Node section = scenario[s.key];
+  for (const char* key : {"sex", "percentile", "stature", "mass", "stature_m", "mass_kg"})
+    section.remove(key);
+  section["sex"] = models::toString(avatar.body.sex);
+  if (avatar.percentile) {
+    section["percentile"] = *avatar.percentile;
+  } else {
+    section[s.stature] = avatar.body.stature_m;
+    section[s.mass] = avatar.body.mass_kg;
+  }
+}
+
+std::string caseId(size_t i) {
+  char id[32];
+  std::snprintf(id, sizeof id, "case-%04zu", i + 1);
+  return id;
+}
+
+}  // namespace
+
+const std::vector<std::string>& sweepStudies() {
+  static const std::vector<std::string> studies = {"march", "gait",    "fitness-test",
+                                                   "lever", "posture", "reach"};
+  return studies;
+}
+
+std::string sweepLabel(const YAML::Node& value) {
+  if (value.IsScalar()) return value.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << value;
+  return out.c_str();
+}
+
+SweepFile readSweepFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw SweepFileError(path + ": cannot open the file");
+  } catch (const YAML::ParserException& e) {
+    throw SweepFileError(path + ": not valid YAML: " + e.what());
+  }
+  const Reader r(path);
+  r.checkKeys(root, "", {"name", "study", "scenario", "axes", "design", "cases", "metrics"});
+  SweepFile sweep;
+  sweep.source = path;
+  sweep.name =
+      root["name"] ? r.text(root["name"], "name") : std::filesystem::path(path).stem().string();
+  sweep.study = r.text(r.child(root, "", "study", true), "study");
+  bool known = false;
+  std::string studies;
+  for (const std::string& s : sweepStudies()) {
+    known = known || s == sweep.study;
+    studies += (studies.empty() ? "" : ", ") + s;
+  }
+  if (!known) r.fail("study", "'" + sweep.study + "' is not one of " + studies);
+
+  const std::string base_name = r.text(r.child(root, "", "scenario", true), "scenario");
+  sweep.scenario_path = builtinScenarioPath(base_name);
+  if (sweep.scenario_path.empty()) {
+    const std::filesystem::path p(base_name);
+    sweep.scenario_path =
+        (p.is_absolute() ? p : std::filesystem::path(path).parent_path() / p).string();
+  }
+  try {
+    sweep.base = YAML::LoadFile(sweep.scenario_path);
+  } catch (const YAML::Exception&) {
+    r.fail("scenario", "'" + base_name +
+                           "' is neither a built-in scenario nor a readable YAML file (" +
+                           sweep.scenario_path + ")");
+  }
+  if (!sweep.base.IsMap()) r.fail("scenario", "'" + sweep.scenario_path + "' is not a mapping");
+
+  const std::string design =
+      root["design"] ? r.text(root["design"], "design") : std::string("product");
+  if (design != "product" && design != "list")
+    r.fail("design", "'" + design + "': expected product or list");
+  const bool listed = design == "list";
+  if (listed != bool(root["cases"]))
+    r.fail(listed ? "design" : "cases", "cases are given with design: list, and only then");
+
+  const YAML::Node axes = r.child(root, "", "axes", true);
+  if (!axes.IsSequence() || axes.size() == 0) r.fail("axes", "expected a non-empty list");
+  std::set<std::string> names;
+  for (size_t i = 0; i < axes.size(); ++i) {
+    const std::string field = Reader::index("axes", i);
+    const YAML::Node a = axes[i];
+    r.checkKeys(a, field, {"name", "path", "values", "avatars"});
+    SweepAxis axis;
+    axis.name = r.text(r.child(a, field, "name", true), field + ".name");
+    if (!names.insert(axis.name).second) r.fail(field + ".name", "'" + axis.name + "' given twice");
+    if (bool(a["path"]) == bool(a["avatars"]))
+      r.fail(field, "needs a path (with values) or avatars, one of them");
+    if (a["path"]) {
+      axis.path = r.text(a["path"], field + ".path");
+      std::string missing;
+      if (!findPath(sweep.base, axis.path, missing)) {
+        r.fail(field + ".path", "'" + axis.path + "': the base scenario " + sweep.scenario_path +
+                                    " has no " + missing);
+      }
+      if (!listed) {
+        const YAML::Node values = r.child(a, field, "values", true);
+        if (!values.IsSequence() || values.size() == 0)
+          r.fail(field + ".values", "expected a non-empty list");
+        for (const YAML::Node& v : values) axis.values.push_back(v);
+      } else if (a["values"]) {
+        r.fail(field + ".values", "with design: list the values are the cases'");
+      }
+    } else {
+      if (a["values"]) r.fail(field + ".values", "an avatar axis lists avatars, not values");
+      if (!listed) {
+        axis.avatars = readAvatars(r, a["avatars"], field + ".avatars");
+        if (axis.avatars.empty()) r.fail(field + ".avatars", "expected a non-empty list");
+      } else if (!a["avatars"].IsScalar() || a["avatars"].Scalar() != "listed") {
+        r.fail(field + ".avatars", "with design: list write `avatars: listed`");
+      }
+    }
+    sweep.axes.push_back(std::move(axis));
+  }
+
+  if (YAML::Node m = root["metrics"]) {
+    if (!m.IsMap()) r.fail("metrics", "expected a mapping of column names to JSON pointers");
+    for (const auto& item : m) {
+      const std::string name = r.key(item.first, "metrics");
+      const std::string pointer = r.text(item.second, "metrics." + name);
+      if (pointer.empty() || pointer[0] != '/')
+        r.fail("metrics." + name, "'" + pointer + "' is not a JSON pointer (/key/...)");
+      sweep.metrics[name] = pointer;
+    }
+  }
+
+  // The cases: each axis' value chosen, as labels and a scenario.
+  std::set<std::string> seen;
+  auto addCase = [&](const std::vector<std::string>& labels, YAML::Node scenario,
+                     const std::string& field) {
+    std::string key;
+    for (const std::string& l : labels) key += l + "\x1f";
+    if (!seen.insert(key).second) r.fail(field, "a duplicate case (the same value on every axis)");
+    sweep.cases.push_back({caseId(sweep.cases.size()), labels, scenario});
+  };
+  if (!listed) {
+    size_t total = 1;
+    for (const SweepAxis& a : sweep.axes)
+      total *= a.isAvatarAxis() ? a.avatars.size() : a.values.size();
+    for (size_t c = 0; c < total; ++c) {
+      YAML::Node scenario = YAML::Clone(sweep.base);
+      std::vector<std::string> labels;
+      size_t rest = c;
+      std::vector<size_t> pick(sweep.axes.size());
+      for (size_t k = sweep.axes.size(); k-- > 0;) {  // the last axis varies fastest
+        const SweepAxis& a = sweep.axes[k];
+        const size_t n = a.isAvatarAxis() ? a.avatars.size() : a.values.size();
+        pick[k] = rest % n;
+        rest /= n;
+      }
+      for (size_t k = 0; k < sweep.axes.size(); ++k) {
+        const SweepAxis& a = sweep.axes[k];
+        const std::string field = Reader::index("axes", k);
+        if (a.isAvatarAxis()) {
+          applyAvatar(r, scenario, sweep.study, a.avatars[pick[k]],
+                      Reader::index(field + ".avatars", pick[k]));
+          labels.push_back(a.avatars[pick[k]].label);
+        } else {
+          setPath(scenario, splitPath(a.path), 0, a.values[pick[k]]);
+          labels.push_back(sweepLabel(a.values[pick[k]]));
+        }
+      }
+      addCase(labels, scenario, "axes");
+    }
+  } else {
+    const YAML::Node cases = root["cases"];
+    if (!cases.IsSequence() || cases.size() == 0) r.fail("cases", "expected a non-empty list");
+    for (size_t c = 0; c < cases.size(); ++c) {
+      const std::string field = Reader::index("cases", c);
+      const YAML::Node item = cases[c];
+      if (!item.IsMap()) r.fail(field, "expected a mapping of axis names to values");
+      for (const auto& kv : item) {
+        const std::string name = r.key(kv.first, field);
+        if (!names.count(name)) r.fail(field + "." + name, "no axis has this name");
+      }
+      YAML::Node scenario = YAML::Clone(sweep.base);
+      std::vector<std::string> labels;
+      for (const SweepAxis& a : sweep.axes) {
+        const YAML::Node v = item[a.name];
+        if (!v) r.fail(field, "gives no value for axis '" + a.name + "'");
+        if (a.isAvatarAxis()) {
+          const SweepAvatar avatar = readAvatar(r, v, field + "." + a.name);
+          applyAvatar(r, scenario, sweep.study, avatar, field + "." + a.name);
+          labels.push_back(avatar.label);
+        } else {
+          setPath(scenario, splitPath(a.path), 0, v);
+          labels.push_back(sweepLabel(v));
+        }
+      }
+      addCase(labels, scenario, field);
+    }
+  }
+  return sweep;
+}
+
+}  // namespace dhsim::studies
