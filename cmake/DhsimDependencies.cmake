@@ -24,3 +24,8 @@ find_package(Threads REQUIRED)
 if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
 endif()
+
+# Open MPI (libopenmpi-dev, openmpi-bin): `mpirun -np N dhsim sweep` spreads a sweep's cases
+# over ranks. Only its C API is used (from C++, without the deprecated C++ bindings).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI REQUIRED COMPONENTS CXX)           # MPI::MPI_CXX, MPIEXEC_EXECUTABLE

@@ -10,6 +10,8 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libplplot-dev plplot-driver-cairo
   libgtest-dev libgmock-dev libbenchmark-dev
+  # Open MPI: `mpirun dhsim sweep` across ranks and machines.
+  libopenmpi-dev openmpi-bin
   # Serial OpenBLAS replaces the reference BLAS under MUMPS: measured on a 30-DOF, 101-point
   # collocation KKT, Ipopt's linear algebra took 2.2x less time (0.42 -> 0.19 s per iteration).
   libopenblas0-serial

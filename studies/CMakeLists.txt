@@ -47,6 +47,7 @@ add_library(dhsim_studies
   sweep_file.cpp
   sweep_runner.cpp
   sweep_command.cpp
+  sweep_mpi.cpp
   solution_verification.cpp
   plplot_page.cpp
   stick_figure_plot.cpp
@@ -56,7 +57,7 @@ add_library(dhsim_studies
 target_include_directories(dhsim_studies PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_studies PUBLIC dhsim_engine dhsim_models nlohmann_json::nlohmann_json
   dhsim_controllers dhsim_physiology)
-target_link_libraries(dhsim_studies PRIVATE PkgConfig::PLPLOT CLI11::CLI11)
+target_link_libraries(dhsim_studies PRIVATE PkgConfig::PLPLOT CLI11::CLI11 MPI::MPI_CXX)
 target_compile_definitions(dhsim_studies PRIVATE DHSIM_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
   DHSIM_FITNESS_SCORING_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fitness_scoring")
 dhsim_warnings(dhsim_studies)

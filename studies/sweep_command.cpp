@@ -5,29 +5,39 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <thread>
 
+#include "studies/sweep_mpi.h"
 #include "studies/sweep_runner.h"
 
 namespace dhsim::studies {
+namespace {
 
-int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
-  SweepFile sweep;
-  SweepLayout layout;
-  std::vector<size_t> todo;
+/// Reads the sweep file and makes `layout`. Returns -1, or the exit code of bad input (2) or of a
+/// failure (1), the reason on `err`.
+int readSweep(const SweepCommandOptions& options, SweepFile& sweep, SweepLayout& layout,
+              std::ostream& err) {
   try {
     sweep = readSweepFile(options.sweep_file);
-    if (options.jobs && *options.jobs < 1) {
-      err << "dhsim sweep: --jobs " << *options.jobs << ": must be at least 1\n";
-      return 2;
-    }
     layout.dir = options.out_dir;
-    layout.executable =
-        options.executable.value_or(std::filesystem::read_symlink("/proc/self/exe").string());
-    todo = prepareSweepFolder(sweep, layout, options.resume);
+    layout.executable = options.executable.value_or(
+        std::filesystem::read_symlink("/proc/self/exe").string());
   } catch (const SweepFileError& e) {
     err << "dhsim sweep: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    err << "dhsim sweep: " << e.what() << "\n";
+    return 1;
+  }
+  return -1;
+}
+
+/// Makes the sweep folder; returns -1 (the cases to run in `todo`) or an exit code.
+int prepare(const SweepCommandOptions& options, const SweepFile& sweep, const SweepLayout& layout,
+            std::vector<size_t>& todo, std::ostream& err) {
+  try {
+    todo = prepareSweepFolder(sweep, layout, options.resume);
   } catch (const std::invalid_argument& e) {
     err << "dhsim sweep: " << e.what() << "\n";
     return 2;
@@ -35,17 +45,20 @@ int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::
     err << "dhsim sweep: " << e.what() << "\n";
     return 1;
   }
-  const int jobs =
-      options.jobs.value_or(std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
-  const size_t total = sweep.cases.size(), skipped = total - todo.size();
-  if (!options.quiet) {
-    err << "dhsim sweep: " << sweep.name << ": " << total << " cases of " << sweep.study;
-    if (skipped > 0) err << " (" << skipped << " complete, resumed)";
-    err << ", " << jobs << " at a time\n";
-  }
+  return -1;
+}
+
+/// The progress line after each case: cases done, failures, time spent and left.
+std::function<void(size_t, size_t)> progressLines(const SweepCommandOptions& options,
+                                                  const SweepFile& sweep, size_t todo,
+                                                  const std::string& workers, std::ostream& err) {
+  const size_t total = sweep.cases.size(), skipped = total - todo;
+  if (options.quiet) return {};
+  err << "dhsim sweep: " << sweep.name << ": " << total << " cases of " << sweep.study;
+  if (skipped > 0) err << " (" << skipped << " complete, resumed)";
+  err << ", " << workers << "\n";
   const auto start = std::chrono::steady_clock::now();
-  auto progress = [&](size_t done, size_t failed) {
-    if (options.quiet) return;
+  return [&err, total, skipped, start](size_t done, size_t failed) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const size_t run = done - skipped, left = total - done;
@@ -59,9 +72,11 @@ int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::
     }
     err << "\n";
   };
-  std::vector<SweepCaseResult> results;
+}
+
+int writeTable(const SweepFile& sweep, const SweepLayout& layout,
+               const std::vector<SweepCaseResult>& results, std::ostream& out, std::ostream& err) {
   try {
-    results = runSweepLocally(sweep, layout, todo, jobs, progress);
     writeSweepTable(sweep, results, layout.dir);
   } catch (const std::exception& e) {
     err << "dhsim sweep: " << e.what() << "\n";
@@ -69,9 +84,76 @@ int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::
   }
   size_t failed = 0;
   for (const SweepCaseResult& r : results) failed += r.status != "ok";
-  out << "sweep " << sweep.name << ": " << total << " cases, " << failed << " failed; "
+  out << "sweep " << sweep.name << ": " << results.size() << " cases, " << failed << " failed; "
       << (std::filesystem::path(layout.dir) / "sweep.csv").string() << "\n";
   return 0;
+}
+
+int runOnMpi(const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
+  const MpiSweepSession mpi;
+  SweepFile sweep;
+  SweepLayout layout;
+  std::vector<size_t> todo;
+  int code = -1;
+  if (mpi.rank() == 0) {
+    if (options.jobs) {
+      err << "dhsim sweep: --jobs " << *options.jobs
+          << ": not with mpirun, where each rank runs one case at a time (choose -np)\n";
+      code = 2;
+    }
+    if (code < 0) code = readSweep(options, sweep, layout, err);
+    if (code < 0) code = prepare(options, sweep, layout, todo, err);
+  }
+  code = mpi.broadcast(code);
+  if (code >= 0) return code;
+  if (mpi.rank() != 0 && readSweep(options, sweep, layout, err) >= 0) {
+    err << "dhsim sweep: rank " << mpi.rank() << " cannot read the sweep that rank 0 read\n";
+    return 1;
+  }
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  layout.worker = "rank " + std::to_string(mpi.rank()) + " on " + host;
+  const auto progress =
+      mpi.rank() == 0
+          ? progressLines(options, sweep, todo.size(), std::to_string(mpi.size()) + " MPI ranks",
+                          err)
+          : std::function<void(size_t, size_t)>();
+  std::vector<SweepCaseResult> results;
+  try {
+    results = mpi.run(sweep, layout, todo, progress);
+  } catch (const std::exception& e) {
+    err << "dhsim sweep: rank " << mpi.rank() << ": " << e.what() << "\n";
+    return 1;
+  }
+  return mpi.rank() == 0 ? writeTable(sweep, layout, results, out, err) : 0;
+}
+
+}  // namespace
+
+int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (launchedByMpi()) return runOnMpi(options, out, err);
+  if (options.jobs && *options.jobs < 1) {
+    err << "dhsim sweep: --jobs " << *options.jobs << ": must be at least 1\n";
+    return 2;
+  }
+  SweepFile sweep;
+  SweepLayout layout;
+  std::vector<size_t> todo;
+  int code = readSweep(options, sweep, layout, err);
+  if (code < 0) code = prepare(options, sweep, layout, todo, err);
+  if (code >= 0) return code;
+  const int jobs = options.jobs.value_or(
+      std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  const auto progress = progressLines(options, sweep, todo.size(),
+                                      std::to_string(jobs) + " at a time", err);
+  std::vector<SweepCaseResult> results;
+  try {
+    results = runSweepLocally(sweep, layout, todo, jobs, progress);
+  } catch (const std::exception& e) {
+    err << "dhsim sweep: " << e.what() << "\n";
+    return 1;
+  }
+  return writeTable(sweep, layout, results, out, err);
 }
 
 }  // namespace dhsim::studies

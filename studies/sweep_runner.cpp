@@ -190,6 +190,7 @@ SweepCaseResult finishSweepCase(const SweepFile& sweep, size_t index, const Swee
   SweepCaseResult r;
   r.id = sweep.cases[index].id;
   r.wall_s = wall_s;
+  r.worker = layout.worker;
   if (WIFEXITED(wait_status)) {
     r.exit_code = WEXITSTATUS(wait_status);
   } else if (WIFSIGNALED(wait_status)) {
@@ -203,11 +204,17 @@ SweepCaseResult finishSweepCase(const SweepFile& sweep, size_t index, const Swee
     r.reason = lastLine(readText(logPath(layout, r.id)));
     if (r.reason.empty()) r.reason = "exit code " + std::to_string(r.exit_code);
   }
+  // The sweep folder's own files by their names inside it, so that the table reads the same
+  // wherever the folder is.
+  const std::string prefix = (fs::path(layout.dir) / "").string();
+  for (size_t at; (at = r.reason.find(prefix)) != std::string::npos;)
+    r.reason.erase(at, prefix.size());
   const nlohmann::json record = {{"id", r.id},
                                  {"status", r.status},
                                  {"reason", r.reason},
                                  {"exit_code", r.exit_code},
-                                 {"wall_s", r.wall_s}};
+                                 {"wall_s", r.wall_s},
+                                 {"worker", r.worker}};
   writeAtomically(recordPath(layout, r.id), record.dump(2) + "\n");
   return r;
 }
@@ -234,6 +241,7 @@ SweepCaseResult readSweepCaseRecord(const SweepFile& sweep, size_t index,
     r.reason = j.at("reason").get<std::string>();
     r.exit_code = j.at("exit_code").get<int>();
     r.wall_s = j.at("wall_s").get<double>();
+    r.worker = j.value("worker", "");
   } catch (const nlohmann::json::exception& e) {
     r.status = "failed";
     r.reason = "unreadable record " + recordPath(layout, r.id).string() + ": " + e.what();
@@ -319,6 +327,7 @@ void writeSweepTable(const SweepFile& sweep, const std::vector<SweepCaseResult>&
                     {"reason", r.reason},
                     {"exit_code", r.exit_code},
                     {"wall_s", r.wall_s},
+                    {"worker", r.worker},
                     {"values", values}});
   }
   size_t failed = 0;

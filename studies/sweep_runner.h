@@ -8,9 +8,10 @@
 //   scenarios/ID.yaml     each case's scenario
 //   cases/ID/             each case's result folder (written atomically by the study)
 //   logs/ID.log           each case's standard output and error
-//   records/ID.json       each finished case: status, reason, exit code, wall time
+//   records/ID.json       each finished case: status, reason, exit code, wall time, worker
 //   sweep.csv, sweep.json the table: one row per case (its axes' values, status, reason and the
 //                         study's headline numbers); sweep.json also holds each case's wall time
+//                         and worker
 // A case is complete when its record exists and its scenario is the one the sweep file now makes;
 // --resume runs only the others. A failed case is a row with its reason, never a stopped sweep.
 
@@ -29,6 +30,7 @@ struct SweepCaseResult {
   std::string reason;  ///< why it failed: the study's message, or how the process ended
   int exit_code = 0;   ///< the study's exit code; 128 + N when killed by signal N
   double wall_s = 0.0;
+  std::string worker;      ///< SweepLayout::worker of the process that ran it
   bool resumed = false;    ///< complete from an earlier run, not run again
   nlohmann::json metrics;  ///< column -> value
 };
@@ -38,6 +40,7 @@ struct SweepLayout {
   std::string dir;         ///< the sweep folder
   std::string executable;  ///< the dhsim binary that runs each case
   bool quiet_cases = true;
+  std::string worker = "local";  ///< who runs the cases, for the records ("rank 1 on host")
 };
 
 /// Makes DIR a sweep folder for `sweep`: refuses (std::invalid_argument) a file or a non-empty

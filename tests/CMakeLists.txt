@@ -17,7 +17,8 @@ function(dhsim_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
-    DHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DHSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    DHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DHSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    DHSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   dhsim_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${DHSIM_TEST_TIMEOUT_S})
 endfunction()

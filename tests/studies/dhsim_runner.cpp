@@ -6,8 +6,9 @@
 
 namespace dhsim::test {
 
-CommandRun runDhsim(const std::string& args, const std::string& redirect) {
-  const std::string cmd = std::string(DHSIM_BINARY_DIR) + "/bin/dhsim " + args + " " + redirect;
+namespace {
+
+CommandRun runShell(const std::string& cmd) {
   CommandRun run;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return run;
@@ -17,6 +18,18 @@ CommandRun runDhsim(const std::string& args, const std::string& redirect) {
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
+}
+
+}  // namespace
+
+CommandRun runDhsim(const std::string& args, const std::string& redirect) {
+  return runShell(std::string(DHSIM_BINARY_DIR) + "/bin/dhsim " + args + " " + redirect);
+}
+
+CommandRun runDhsimOnMpi(int ranks, const std::string& args) {
+  return runShell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                  std::string(DHSIM_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) +
+                  " " + DHSIM_BINARY_DIR + "/bin/dhsim " + args + " 2>&1");
 }
 
 }  // namespace dhsim::test

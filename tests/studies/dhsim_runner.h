@@ -14,4 +14,8 @@ struct CommandRun {
 /// "2>/dev/null": stdout only).
 CommandRun runDhsim(const std::string& args, const std::string& redirect = "2>&1");
 
+/// Runs `mpiexec --oversubscribe -np ranks build/bin/dhsim args` (allowed to run as root, as CI
+/// does), both streams captured.
+CommandRun runDhsimOnMpi(int ranks, const std::string& args);
+
 }  // namespace dhsim::test

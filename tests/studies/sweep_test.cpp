@@ -1,12 +1,13 @@
 // Sweeps: the cases a sweep file makes (product and list designs, avatars in each study's section,
-// the boundary set), bad sweep files named by field, and `dhsim sweep` run serially and on two
-// workers, with a failing case and a resumed sweep.
+// the boundary set), bad sweep files named by field, and `dhsim sweep` run serially, on two local
+// workers and on two MPI ranks, with a failing case and a resumed sweep.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "models/body_dimensions.h"
@@ -22,6 +23,7 @@ using dhsim::studies::SweepFile;
 using dhsim::studies::SweepFileError;
 using dhsim::test::CommandRun;
 using dhsim::test::runDhsim;
+using dhsim::test::runDhsimOnMpi;
 
 fs::path freshDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / "dhsim_sweep_test" / name;
@@ -220,6 +222,44 @@ TEST(SweepCommand, TwoWorkersGiveTheSerialTableAndEveryCaseItsOwnResult) {
   EXPECT_EQ(rows[1]["axes"]["measure"], "effort");
   EXPECT_DOUBLE_EQ(rows[0]["values"]["stature_m"].get<double>(), 1.55);
   EXPECT_DOUBLE_EQ(rows[5]["values"]["stature_m"].get<double>(), 1.88);
+}
+
+TEST(SweepCommand, TwoMpiRanksShareTheCasesAndGiveTheSerialTable) {
+  const fs::path dir = freshDir("mpi");
+  const fs::path file = cabSweep(dir, true);
+  const CommandRun serial = runDhsim("sweep --quiet --jobs 1 --scenario " + file.string() +
+                                     " --out " + (dir / "serial").string());
+  ASSERT_EQ(serial.exit_code, 0) << serial.output;
+  const CommandRun mpi =
+      runDhsimOnMpi(2, "sweep --scenario " + file.string() + " --out " + (dir / "mpi").string());
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  EXPECT_NE(mpi.output.find("2 MPI ranks"), std::string::npos) << mpi.output;
+  EXPECT_NE(mpi.output.find("9/9 cases done, 3 failed"), std::string::npos) << mpi.output;
+  EXPECT_EQ(readText(dir / "mpi" / "sweep.csv"), readText(dir / "serial" / "sweep.csv"));
+  std::set<std::string> ranks;
+  const nlohmann::json table = nlohmann::json::parse(readText(dir / "mpi" / "sweep.json"));
+  for (const nlohmann::json& row : table["rows"]) {
+    const std::string worker = row["worker"];
+    ranks.insert(worker.substr(0, worker.find(" on ")));
+  }
+  EXPECT_EQ(ranks, (std::set<std::string>{"rank 0", "rank 1"}));
+
+  // One rank alone, resuming after two cases were lost.
+  for (const char* id : {"case-0003", "case-0008"}) {
+    fs::remove(dir / "mpi" / "records" / (std::string(id) + ".json"));
+    fs::remove_all(dir / "mpi" / "cases" / id);
+  }
+  const CommandRun one = runDhsimOnMpi(
+      1, "sweep --resume --scenario " + file.string() + " --out " + (dir / "mpi").string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  EXPECT_NE(one.output.find("(7 complete, resumed), 1 MPI ranks"), std::string::npos)
+      << one.output;
+  EXPECT_EQ(readText(dir / "mpi" / "sweep.csv"), readText(dir / "serial" / "sweep.csv"));
+
+  const CommandRun jobs = runDhsimOnMpi(1, "sweep --jobs 2 --scenario " + file.string() +
+                                               " --out " + (dir / "mpi").string());
+  EXPECT_EQ(jobs.exit_code, 2) << jobs.output;
+  EXPECT_NE(jobs.output.find("--jobs 2: not with mpirun"), std::string::npos) << jobs.output;
 }
 
 TEST(SweepCommand, AFailedCaseIsARowWithItsReasonAndAResumeRunsOnlyWhatIsMissing) {
