@@ -48,6 +48,7 @@ add_library(dhsim_studies
   sweep_runner.cpp
   sweep_command.cpp
   sweep_mpi.cpp
+  sweep_plots.cpp
   solution_verification.cpp
   plplot_page.cpp
   stick_figure_plot.cpp

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "studies/sweep_mpi.h"
+#include "studies/sweep_plots.h"
 #include "studies/sweep_runner.h"
 
 namespace dhsim::studies {
@@ -21,8 +22,8 @@ int readSweep(const SweepCommandOptions& options, SweepFile& sweep, SweepLayout&
   try {
     sweep = readSweepFile(options.sweep_file);
     layout.dir = options.out_dir;
-    layout.executable = options.executable.value_or(
-        std::filesystem::read_symlink("/proc/self/exe").string());
+    layout.executable =
+        options.executable.value_or(std::filesystem::read_symlink("/proc/self/exe").string());
   } catch (const SweepFileError& e) {
     err << "dhsim sweep: " << e.what() << "\n";
     return 2;
@@ -76,12 +77,15 @@ std::function<void(size_t, size_t)> progressLines(const SweepCommandOptions& opt
 
 int writeTable(const SweepFile& sweep, const SweepLayout& layout,
                const std::vector<SweepCaseResult>& results, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> plots, skipped;
   try {
-    writeSweepTable(sweep, results, layout.dir);
+    plots = writeSweepPlots(sweep, results, layout.dir, skipped);
+    writeSweepTable(sweep, results, layout.dir, plots, skipped);
   } catch (const std::exception& e) {
     err << "dhsim sweep: " << e.what() << "\n";
     return 1;
   }
+  for (const std::string& s : skipped) err << "dhsim sweep: no plot of " << s << "\n";
   size_t failed = 0;
   for (const SweepCaseResult& r : results) failed += r.status != "ok";
   out << "sweep " << sweep.name << ": " << results.size() << " cases, " << failed << " failed; "
@@ -113,11 +117,10 @@ int runOnMpi(const SweepCommandOptions& options, std::ostream& out, std::ostream
   char host[256] = {};
   ::gethostname(host, sizeof host - 1);
   layout.worker = "rank " + std::to_string(mpi.rank()) + " on " + host;
-  const auto progress =
-      mpi.rank() == 0
-          ? progressLines(options, sweep, todo.size(), std::to_string(mpi.size()) + " MPI ranks",
-                          err)
-          : std::function<void(size_t, size_t)>();
+  const auto progress = mpi.rank() == 0
+                            ? progressLines(options, sweep, todo.size(),
+                                            std::to_string(mpi.size()) + " MPI ranks", err)
+                            : std::function<void(size_t, size_t)>();
   std::vector<SweepCaseResult> results;
   try {
     results = mpi.run(sweep, layout, todo, progress);
@@ -142,10 +145,10 @@ int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::
   int code = readSweep(options, sweep, layout, err);
   if (code < 0) code = prepare(options, sweep, layout, todo, err);
   if (code >= 0) return code;
-  const int jobs = options.jobs.value_or(
-      std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
-  const auto progress = progressLines(options, sweep, todo.size(),
-                                      std::to_string(jobs) + " at a time", err);
+  const int jobs =
+      options.jobs.value_or(std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  const auto progress =
+      progressLines(options, sweep, todo.size(), std::to_string(jobs) + " at a time", err);
   std::vector<SweepCaseResult> results;
   try {
     results = runSweepLocally(sweep, layout, todo, jobs, progress);

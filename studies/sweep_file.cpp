@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "models/yaml_reader.h"
@@ -160,6 +161,16 @@ void applyAvatar(const Reader& r, YAML::Node scenario, const std::string& study,
   }
 }
 
+/// A scalar node's number, NaN for anything else.
+double numberOf(const YAML::Node& value) {
+  if (!value.IsScalar()) return std::numeric_limits<double>::quiet_NaN();
+  try {
+    return value.as<double>();
+  } catch (const YAML::Exception&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
 std::string caseId(size_t i) {
   char id[32];
   std::snprintf(id, sizeof id, "case-%04zu", i + 1);
@@ -191,7 +202,8 @@ SweepFile readSweepFile(const std::string& path) {
     throw SweepFileError(path + ": not valid YAML: " + e.what());
   }
   const Reader r(path);
-  r.checkKeys(root, "", {"name", "study", "scenario", "axes", "design", "cases", "metrics"});
+  r.checkKeys(root, "",
+              {"name", "study", "scenario", "axes", "design", "cases", "metrics", "plots"});
   SweepFile sweep;
   sweep.source = path;
   sweep.name =
@@ -279,14 +291,27 @@ SweepFile readSweepFile(const std::string& path) {
     }
   }
 
+  if (YAML::Node plots = root["plots"]) {
+    if (!plots.IsSequence()) r.fail("plots", "expected a list of {metric, against}");
+    for (size_t i = 0; i < plots.size(); ++i) {
+      const std::string field = Reader::index("plots", i);
+      r.checkKeys(plots[i], field, {"metric", "against"});
+      SweepPlot plot{r.text(r.child(plots[i], field, "metric", true), field + ".metric"),
+                     r.text(r.child(plots[i], field, "against", true), field + ".against")};
+      if (!names.count(plot.against))
+        r.fail(field + ".against", "'" + plot.against + "' is not an axis");
+      sweep.plots.push_back(plot);
+    }
+  }
+
   // The cases: each axis' value chosen, as labels and a scenario.
   std::set<std::string> seen;
-  auto addCase = [&](const std::vector<std::string>& labels, YAML::Node scenario,
-                     const std::string& field) {
+  auto addCase = [&](const std::vector<std::string>& labels, const std::vector<double>& numbers,
+                     YAML::Node scenario, const std::string& field) {
     std::string key;
     for (const std::string& l : labels) key += l + "\x1f";
     if (!seen.insert(key).second) r.fail(field, "a duplicate case (the same value on every axis)");
-    sweep.cases.push_back({caseId(sweep.cases.size()), labels, scenario});
+    sweep.cases.push_back({caseId(sweep.cases.size()), labels, numbers, scenario});
   };
   if (!listed) {
     size_t total = 1;
@@ -295,6 +320,7 @@ SweepFile readSweepFile(const std::string& path) {
     for (size_t c = 0; c < total; ++c) {
       YAML::Node scenario = YAML::Clone(sweep.base);
       std::vector<std::string> labels;
+      std::vector<double> numbers;
       size_t rest = c;
       std::vector<size_t> pick(sweep.axes.size());
       for (size_t k = sweep.axes.size(); k-- > 0;) {  // the last axis varies fastest
@@ -310,12 +336,14 @@ SweepFile readSweepFile(const std::string& path) {
           applyAvatar(r, scenario, sweep.study, a.avatars[pick[k]],
                       Reader::index(field + ".avatars", pick[k]));
           labels.push_back(a.avatars[pick[k]].label);
+          numbers.push_back(a.avatars[pick[k]].body.stature_m);
         } else {
           setPath(scenario, splitPath(a.path), 0, a.values[pick[k]]);
           labels.push_back(sweepLabel(a.values[pick[k]]));
+          numbers.push_back(numberOf(a.values[pick[k]]));
         }
       }
-      addCase(labels, scenario, "axes");
+      addCase(labels, numbers, scenario, "axes");
     }
   } else {
     const YAML::Node cases = root["cases"];
@@ -330,6 +358,7 @@ SweepFile readSweepFile(const std::string& path) {
       }
       YAML::Node scenario = YAML::Clone(sweep.base);
       std::vector<std::string> labels;
+      std::vector<double> numbers;
       for (const SweepAxis& a : sweep.axes) {
         const YAML::Node v = item[a.name];
         if (!v) r.fail(field, "gives no value for axis '" + a.name + "'");
@@ -337,12 +366,14 @@ SweepFile readSweepFile(const std::string& path) {
           const SweepAvatar avatar = readAvatar(r, v, field + "." + a.name);
           applyAvatar(r, scenario, sweep.study, avatar, field + "." + a.name);
           labels.push_back(avatar.label);
+          numbers.push_back(avatar.body.stature_m);
         } else {
           setPath(scenario, splitPath(a.path), 0, v);
           labels.push_back(sweepLabel(v));
+          numbers.push_back(numberOf(v));
         }
       }
-      addCase(labels, scenario, field);
+      addCase(labels, numbers, scenario, field);
     }
   }
   return sweep;

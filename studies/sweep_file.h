@@ -14,6 +14,8 @@
 //   cases:                       # one map per case, each axis' value by its name (axes then give
 //     - {avatar: {sex: male, percentile: 50}, button_z: 0.85}   # only name and path / avatars)
 //   metrics: {button_residual_m: /residual_m/index_tip_r}       # optional (JSON pointers)
+//   plots:                       # optional: PNGs of a table column against an axis, one line per
+//     - {metric: discomfort, against: button_z}   # value of the other axes
 //
 // A path names a node of the base scenario, keys separated by dots and sequence items by their
 // index from 0; it must exist in the base scenario, and a value may be any YAML node (a number, a
@@ -51,7 +53,16 @@ struct SweepAxis {
 struct SweepCase {
   std::string id;                   ///< "case-0001", in the order of the design
   std::vector<std::string> labels;  ///< per axis: the value as the table prints it
+  /// Per axis: the value as a number for plots (an avatar's stature, m; a numeric field's value;
+  /// NaN for any other value).
+  std::vector<double> numbers;
   YAML::Node scenario;
+};
+
+/// A plot of a table column against an axis.
+struct SweepPlot {
+  std::string metric;   ///< a column of the table
+  std::string against;  ///< an axis name
 };
 
 struct SweepFile {
@@ -63,6 +74,7 @@ struct SweepFile {
   std::vector<SweepAxis> axes;
   std::vector<SweepCase> cases;
   std::map<std::string, std::string> metrics;  ///< column -> JSON pointer into summary.json
+  std::vector<SweepPlot> plots;
 };
 
 /// The studies a sweep can run.

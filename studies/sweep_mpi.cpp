@@ -26,9 +26,10 @@ constexpr int kAssignTag = 2;
 constexpr useconds_t kPollInterval_us = 2000;
 
 nlohmann::json toJson(size_t index, const SweepCaseResult& r) {
-  return {{"index", index},         {"id", r.id},         {"status", r.status},
-          {"reason", r.reason},     {"exit_code", r.exit_code}, {"wall_s", r.wall_s},
-          {"metrics", r.metrics}, {"worker", r.worker}};
+  return {{"index", index},           {"id", r.id},
+          {"status", r.status},       {"reason", r.reason},
+          {"exit_code", r.exit_code}, {"wall_s", r.wall_s},
+          {"metrics", r.metrics},     {"worker", r.worker}};
 }
 
 SweepCaseResult fromJson(const nlohmann::json& j) {

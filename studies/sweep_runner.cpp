@@ -134,7 +134,8 @@ std::vector<size_t> prepareSweepFolder(const SweepFile& sweep, const SweepLayout
     }
   }
   if (!resume) {
-    for (const char* sub : {"cases", "scenarios", "records", "logs"}) fs::remove_all(dir / sub);
+    for (const char* sub : {"cases", "scenarios", "records", "logs", "plots"})
+      fs::remove_all(dir / sub);
     fs::remove(dir / "sweep.csv");
     fs::remove(dir / "sweep.json");
   }
@@ -209,12 +210,9 @@ SweepCaseResult finishSweepCase(const SweepFile& sweep, size_t index, const Swee
   const std::string prefix = (fs::path(layout.dir) / "").string();
   for (size_t at; (at = r.reason.find(prefix)) != std::string::npos;)
     r.reason.erase(at, prefix.size());
-  const nlohmann::json record = {{"id", r.id},
-                                 {"status", r.status},
-                                 {"reason", r.reason},
-                                 {"exit_code", r.exit_code},
-                                 {"wall_s", r.wall_s},
-                                 {"worker", r.worker}};
+  const nlohmann::json record = {{"id", r.id},         {"status", r.status},
+                                 {"reason", r.reason}, {"exit_code", r.exit_code},
+                                 {"wall_s", r.wall_s}, {"worker", r.worker}};
   writeAtomically(recordPath(layout, r.id), record.dump(2) + "\n");
   return r;
 }
@@ -291,7 +289,8 @@ std::vector<SweepCaseResult> runSweepLocally(const SweepFile& sweep, const Sweep
 }
 
 void writeSweepTable(const SweepFile& sweep, const std::vector<SweepCaseResult>& results,
-                     const std::string& dir) {
+                     const std::string& dir, const std::vector<std::string>& plots,
+                     const std::vector<std::string>& plots_skipped) {
   std::set<std::string> columns;
   for (const SweepCaseResult& r : results) {
     for (auto it = r.metrics.begin(); it != r.metrics.end(); ++it) columns.insert(it.key());
@@ -336,9 +335,9 @@ void writeSweepTable(const SweepFile& sweep, const std::vector<SweepCaseResult>&
   for (const SweepAxis& a : sweep.axes)
     axes.push_back({{"name", a.name}, {"path", a.isAvatarAxis() ? "(avatar)" : a.path}});
   const nlohmann::json table = {
-      {"name", sweep.name}, {"study", sweep.study},    {"scenario", sweep.scenario_path},
-      {"axes", axes},       {"cases", results.size()}, {"failed", failed},
-      {"rows", rows}};
+      {"name", sweep.name}, {"study", sweep.study},           {"scenario", sweep.scenario_path},
+      {"axes", axes},       {"cases", results.size()},        {"failed", failed},
+      {"plots", plots},     {"plots_skipped", plots_skipped}, {"rows", rows}};
   writeAtomically(fs::path(dir) / "sweep.csv", csv.str());
   writeAtomically(fs::path(dir) / "sweep.json", table.dump(2) + "\n");
 }

@@ -9,6 +9,7 @@
 //   cases/ID/             each case's result folder (written atomically by the study)
 //   logs/ID.log           each case's standard output and error
 //   records/ID.json       each finished case: status, reason, exit code, wall time, worker
+//   plots/*.png           the sweep file's plots
 //   sweep.csv, sweep.json the table: one row per case (its axes' values, status, reason and the
 //                         study's headline numbers); sweep.json also holds each case's wall time
 //                         and worker
@@ -71,8 +72,10 @@ std::vector<SweepCaseResult> runSweepLocally(const SweepFile& sweep, const Sweep
                                              const std::vector<size_t>& todo, int jobs,
                                              const std::function<void(size_t, size_t)>& progress);
 
-/// Writes sweep.csv and sweep.json (each atomically).
+/// Writes sweep.csv and sweep.json (each atomically); sweep.json lists `plots` (the files written,
+/// relative to `dir`) and `plots_skipped` (those not drawn, with the reason).
 void writeSweepTable(const SweepFile& sweep, const std::vector<SweepCaseResult>& results,
-                     const std::string& dir);
+                     const std::string& dir, const std::vector<std::string>& plots = {},
+                     const std::vector<std::string>& plots_skipped = {});
 
 }  // namespace dhsim::studies

@@ -18,3 +18,6 @@ axes:
 metrics:
   button_residual_m: /residual_m/index_tip_r
   wheel_residual_m: /residual_m/grip_l
+plots:
+  - {metric: discomfort, against: button_z_m}
+  - {metric: joint_displacement, against: avatar}

@@ -166,6 +166,10 @@ TEST(SweepFile, BadSweepFilesNameTheField) {
               {"cases[0]", "axis 'a'"});
   expectError(head + "axes:\n  - {name: h, path: measure, values: [effort]}\nmetrics: {x: y}\n",
               {"metrics.x", "JSON pointer"});
+  expectError(head +
+                  "axes:\n  - {name: h, path: measure, values: [effort]}\n"
+                  "plots:\n  - {metric: effort, against: height}\n",
+              {"plots[0].against", "'height' is not an axis"});
 }
 
 /// The sweep file of the command tests: the cab's operator, three bodies x two button heights,
@@ -183,6 +187,10 @@ axes:
               ? "  - {name: measure, path: measure, values: [discomfort, effort, comfort]}\n"
               : "  - {name: measure, path: measure, values: [discomfort, effort]}\n";
   text += "metrics: {button_residual_m: /residual_m/index_tip_r}\n";
+  text +=
+      "plots:\n  - {metric: discomfort, against: avatar}\n"
+      "  - {metric: joint_displacement, against: measure}\n"
+      "  - {metric: no_such_column, against: measure}\n";
   return writeFile(dir / "sweep.yaml", text);
 }
 
@@ -197,8 +205,7 @@ TEST(SweepCommand, TwoWorkersGiveTheSerialTableAndEveryCaseItsOwnResult) {
                                    (dir / "two").string() + " --jobs 2 --quiet");
   ASSERT_EQ(pool.exit_code, 0) << pool.output;
   EXPECT_EQ(pool.output.find("cases done"), std::string::npos) << pool.output;
-  const std::string table = readText(dir / "one" / "sweep.csv");
-  EXPECT_EQ(table, readText(dir / "two" / "sweep.csv"));
+  EXPECT_EQ(readText(dir / "one" / "sweep.csv"), readText(dir / "two" / "sweep.csv"));
 
   // Each row holds what the study says when the case is run alone.
   const nlohmann::json rows = nlohmann::json::parse(readText(dir / "two" / "sweep.json"))["rows"];
@@ -218,6 +225,18 @@ TEST(SweepCommand, TwoWorkersGiveTheSerialTableAndEveryCaseItsOwnResult) {
     EXPECT_NEAR(row["values"]["discomfort"].get<double>(), j["discomfort"].get<double>(),
                 1e-9 * (1 + std::abs(j["discomfort"].get<double>())));
   }
+  // The plots: a column against each axis; one that no case has is said, not drawn.
+  const nlohmann::json table = nlohmann::json::parse(readText(dir / "two" / "sweep.json"));
+  EXPECT_EQ(table["plots"], nlohmann::json({"plots/discomfort_vs_avatar.png",
+                                            "plots/joint_displacement_vs_measure.png"}));
+  for (const std::string png : table["plots"]) {
+    const std::string bytes = readText(dir / "two" / png);
+    ASSERT_GT(bytes.size(), 1000u) << png;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << png;
+  }
+  ASSERT_EQ(table["plots_skipped"].size(), 1u);
+  EXPECT_NE(table["plots_skipped"][0].get<std::string>().find("no_such_column"), std::string::npos);
+  EXPECT_NE(serial.output.find("no plot of no_such_column"), std::string::npos) << serial.output;
   EXPECT_EQ(rows[0]["axes"]["avatar"], "male p5");
   EXPECT_EQ(rows[1]["axes"]["measure"], "effort");
   EXPECT_DOUBLE_EQ(rows[0]["values"]["stature_m"].get<double>(), 1.55);
@@ -252,12 +271,11 @@ TEST(SweepCommand, TwoMpiRanksShareTheCasesAndGiveTheSerialTable) {
   const CommandRun one = runDhsimOnMpi(
       1, "sweep --resume --scenario " + file.string() + " --out " + (dir / "mpi").string());
   ASSERT_EQ(one.exit_code, 0) << one.output;
-  EXPECT_NE(one.output.find("(7 complete, resumed), 1 MPI ranks"), std::string::npos)
-      << one.output;
+  EXPECT_NE(one.output.find("(7 complete, resumed), 1 MPI ranks"), std::string::npos) << one.output;
   EXPECT_EQ(readText(dir / "mpi" / "sweep.csv"), readText(dir / "serial" / "sweep.csv"));
 
-  const CommandRun jobs = runDhsimOnMpi(1, "sweep --jobs 2 --scenario " + file.string() +
-                                               " --out " + (dir / "mpi").string());
+  const CommandRun jobs = runDhsimOnMpi(
+      1, "sweep --jobs 2 --scenario " + file.string() + " --out " + (dir / "mpi").string());
   EXPECT_EQ(jobs.exit_code, 2) << jobs.output;
   EXPECT_NE(jobs.output.find("--jobs 2: not with mpirun"), std::string::npos) << jobs.output;
 }
