@@ -12,7 +12,8 @@ shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   targets=(avatar_file simulation_scenario lever_scenario gait_scenario march_scenario
-           fitness_test_scenario ergonomics_scenario physiology_scenario sto_file command_line)
+           fitness_test_scenario ergonomics_scenario physiology_scenario sto_file sweep_file
+           command_line)
 fi
 export ASAN_OPTIONS="detect_leaks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

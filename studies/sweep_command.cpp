@@ -8,6 +8,7 @@
 #include <functional>
 #include <thread>
 
+#include "studies/simulation_scenario.h"
 #include "studies/sweep_mpi.h"
 #include "studies/sweep_plots.h"
 #include "studies/sweep_runner.h"
@@ -20,7 +21,12 @@ namespace {
 int readSweep(const SweepCommandOptions& options, SweepFile& sweep, SweepLayout& layout,
               std::ostream& err) {
   try {
-    sweep = readSweepFile(options.sweep_file);
+    // A built-in sweep by its name (studies/scenarios/NAME.yaml), as the other commands take
+    // their scenarios.
+    const std::string builtin = builtinScenarioPath(options.sweep_file);
+    sweep = readSweepFile(!builtin.empty() && !std::filesystem::exists(options.sweep_file)
+                              ? builtin
+                              : options.sweep_file);
     layout.dir = options.out_dir;
     layout.executable =
         options.executable.value_or(std::filesystem::read_symlink("/proc/self/exe").string());

@@ -13,20 +13,6 @@ namespace {
 
 using Reader = models::YamlReader<SweepFileError>;
 
-/// Where a study keeps its avatar, and the names of its body fields.
-struct AvatarSection {
-  const char* key;
-  const char* stature;
-  const char* mass;
-  bool takes_body;  ///< false: sex and percentile only
-};
-
-AvatarSection avatarSection(const std::string& study) {
-  if (study == "march" || study == "fitness-test") return {"person", "stature_m", "mass_kg", true};
-  if (study == "lever") return {"avatar", "", "", false};
-  return {"avatar", "stature", "mass", true};
-}
-
 std::vector<std::string> splitPath(const std::string& path) {
   std::vector<std::string> parts;
   size_t start = 0;
@@ -140,24 +126,24 @@ std::vector<SweepAvatar> readAvatars(const Reader& r, const YAML::Node& node,
 }
 
 /// Writes `avatar` into the study's avatar section of `scenario`, keeping its other fields.
-void applyAvatar(const Reader& r, YAML::Node scenario, const std::string& study,
+void applyAvatar(const Reader& r, YAML::Node scenario, const SweepStudy& study,
                  const SweepAvatar& avatar, const std::string& field) {
-  const AvatarSection s = avatarSection(study);
-  if (!avatar.percentile && !s.takes_body) {
-    r.fail(field, "avatar '" + avatar.label + "': the " + study +
+  const bool takes_body = *study.stature_key != '\0';
+  if (!avatar.percentile && !takes_body) {
+    r.fail(field, "avatar '" + avatar.label + "': the " + study.command +
                       " study takes a sex and a percentile only");
   }
-  if (!scenario[s.key] || !scenario[s.key].IsMap())
-    scenario[s.key] = YAML::Node(YAML::NodeType::Map);
-  YAML::Node section = scenario[s.key];
-  for (const char* key : {"sex", "percentile", "stature", "mass", "stature_m", "mass_kg"})
-    section.remove(key);
+  const char* key = study.avatar_key;
+  if (!scenario[key] || !scenario[key].IsMap()) scenario[key] = YAML::Node(YAML::NodeType::Map);
+  YAML::Node section = scenario[key];
+  for (const char* old : {"sex", "percentile", "stature", "mass", "stature_m", "mass_kg"})
+    section.remove(old);
   section["sex"] = models::toString(avatar.body.sex);
-  if (avatar.percentile) {
+  if (avatar.percentile && study.takes_percentile) {
     section["percentile"] = *avatar.percentile;
   } else {
-    section[s.stature] = avatar.body.stature_m;
-    section[s.mass] = avatar.body.mass_kg;
+    section[study.stature_key] = avatar.body.stature_m;
+    section[study.mass_key] = avatar.body.mass_kg;
   }
 }
 
@@ -179,9 +165,18 @@ std::string caseId(size_t i) {
 
 }  // namespace
 
-const std::vector<std::string>& sweepStudies() {
-  static const std::vector<std::string> studies = {"march", "gait",    "fitness-test",
-                                                   "lever", "posture", "reach"};
+const std::vector<SweepStudy>& sweepStudies() {
+  static const std::vector<SweepStudy> studies = {
+      {"march", "person", "stature_m", "mass_kg", true, true},
+      {"gait", "avatar", "stature", "mass", true, true},
+      {"fitness-test", "person", "stature_m", "mass_kg", true, true},
+      {"lever", "avatar", "", "", true, true},
+      {"posture", "avatar", "stature", "mass", true, false},
+      {"reach", "avatar", "stature", "mass", true, true},
+      {"grasp", "avatar", "stature", "mass", true, false},
+      {"simulate", "avatar", "stature", "mass", true, true},
+      {"physiology", "person", "stature_m", "mass_kg", false, true},
+  };
   return studies;
 }
 
@@ -209,13 +204,12 @@ SweepFile readSweepFile(const std::string& path) {
   sweep.name =
       root["name"] ? r.text(root["name"], "name") : std::filesystem::path(path).stem().string();
   sweep.study = r.text(r.child(root, "", "study", true), "study");
-  bool known = false;
   std::string studies;
-  for (const std::string& s : sweepStudies()) {
-    known = known || s == sweep.study;
-    studies += (studies.empty() ? "" : ", ") + s;
+  for (const SweepStudy& s : sweepStudies()) {
+    if (s.command == sweep.study) sweep.study_spec = &s;
+    studies += (studies.empty() ? "" : ", ") + std::string(s.command);
   }
-  if (!known) r.fail("study", "'" + sweep.study + "' is not one of " + studies);
+  if (!sweep.study_spec) r.fail("study", "'" + sweep.study + "' is not one of " + studies);
 
   const std::string base_name = r.text(r.child(root, "", "scenario", true), "scenario");
   sweep.scenario_path = builtinScenarioPath(base_name);
@@ -333,7 +327,7 @@ SweepFile readSweepFile(const std::string& path) {
         const SweepAxis& a = sweep.axes[k];
         const std::string field = Reader::index("axes", k);
         if (a.isAvatarAxis()) {
-          applyAvatar(r, scenario, sweep.study, a.avatars[pick[k]],
+          applyAvatar(r, scenario, *sweep.study_spec, a.avatars[pick[k]],
                       Reader::index(field + ".avatars", pick[k]));
           labels.push_back(a.avatars[pick[k]].label);
           numbers.push_back(a.avatars[pick[k]].body.stature_m);
@@ -364,7 +358,7 @@ SweepFile readSweepFile(const std::string& path) {
         if (!v) r.fail(field, "gives no value for axis '" + a.name + "'");
         if (a.isAvatarAxis()) {
           const SweepAvatar avatar = readAvatar(r, v, field + "." + a.name);
-          applyAvatar(r, scenario, sweep.study, avatar, field + "." + a.name);
+          applyAvatar(r, scenario, *sweep.study_spec, avatar, field + "." + a.name);
           labels.push_back(avatar.label);
           numbers.push_back(avatar.body.stature_m);
         } else {

@@ -2,7 +2,8 @@
 // A sweep file: a base study with its base scenario, and the axes varied over it (`dhsim sweep`).
 //
 //   name: cab-population
-//   study: posture               # march | gait | fitness-test | lever | posture | reach
+//   study: posture               # march | gait | fitness-test | lever | posture | reach |
+//                                # grasp | simulate | physiology
 //   scenario: cab                # a built-in scenario's name, or a file (relative to this one)
 //   axes:
 //     - {name: avatar, avatars: boundary}   # the 18 boundary cases (boundary_avatars.h), or a
@@ -20,8 +21,9 @@
 // A path names a node of the base scenario, keys separated by dots and sequence items by their
 // index from 0; it must exist in the base scenario, and a value may be any YAML node (a number, a
 // list, a whole section). An avatar replaces the sex and the body (percentile, or stature and mass)
-// of the scenario's avatar (`avatar:` of gait, lever, posture and reach; `person:` of march and
-// fitness-test) and keeps its other fields. The case table holds summary.json's top-level numbers,
+// of the scenario's avatar (`avatar:` of gait, lever, posture, reach, grasp and simulate; `person:`
+// of march, fitness-test and physiology, which takes a reference body as its stature and mass) and
+// keeps its other fields. The case table holds summary.json's top-level numbers,
 // booleans and strings of every case (its own status as study_status), and the named `metrics`.
 
 #include <yaml-cpp/yaml.h>
@@ -39,6 +41,17 @@ namespace dhsim::studies {
 class SweepFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+/// A study a sweep can run: its command, where its scenario keeps the avatar, and the names of the
+/// body's fields there.
+struct SweepStudy {
+  const char* command;      ///< the dhsim subcommand
+  const char* avatar_key;   ///< "avatar" or "person"
+  const char* stature_key;  ///< "" when the study takes percentiles only
+  const char* mass_key;
+  bool takes_percentile;  ///< false: a reference body is written as its stature and mass
+  bool has_quiet;         ///< the command takes --quiet
 };
 
 struct SweepAxis {
@@ -69,6 +82,7 @@ struct SweepFile {
   std::string source;  ///< the sweep file's path
   std::string name;
   std::string study;
+  const SweepStudy* study_spec = nullptr;
   std::string scenario_path;  ///< the base scenario file
   YAML::Node base;            ///< the base scenario
   std::vector<SweepAxis> axes;
@@ -77,8 +91,8 @@ struct SweepFile {
   std::vector<SweepPlot> plots;
 };
 
-/// The studies a sweep can run.
-const std::vector<std::string>& sweepStudies();
+/// The studies a sweep can run (every command that takes a scenario).
+const std::vector<SweepStudy>& sweepStudies();
 
 /// Reads and checks a sweep file and builds its cases. Throws SweepFileError naming the field: an
 /// unknown study, a base scenario that cannot be read, a path the base scenario lacks, an empty

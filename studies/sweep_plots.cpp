@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "studies/time_series_plot.h"
 
@@ -47,6 +48,9 @@ std::vector<std::string> writeSweepPlots(const SweepFile& sweep,
       number_of[label] = c.numbers[axis];
       numeric = numeric && std::isfinite(c.numbers[axis]);
     }
+    std::set<double> distinct;
+    for (const auto& [label, x] : number_of) distinct.insert(x);
+    numeric = numeric && distinct.size() == values.size();  // e.g. avatars of one stature
     std::string x_label = plot.against;
     if (sweep.axes[axis].isAvatarAxis() && numeric) x_label += ": stature (m)";
     if (!numeric) {

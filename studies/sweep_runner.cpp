@@ -164,7 +164,7 @@ long startSweepCase(const SweepFile& sweep, size_t index, const SweepLayout& lay
   const std::string log = logPath(layout, id).string();
   std::vector<std::string> args = {layout.executable, sweep.study, "--scenario",
                                    scenario,          "--out",     out};
-  if (layout.quiet_cases && sweep.study != "posture") args.push_back("--quiet");
+  if (layout.quiet_cases && sweep.study_spec->has_quiet) args.push_back("--quiet");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -11,7 +11,7 @@ dhsim_add_test(dhsim_fuzz_regression_tests SOURCES fuzz_regression_test.cpp LIBS
 if(DHSIM_FUZZ)
   foreach(kind avatar_file simulation_scenario lever_scenario gait_scenario march_scenario
           fitness_test_scenario ergonomics_scenario
-          physiology_scenario sto_file command_line)
+          physiology_scenario sto_file sweep_file command_line)
     # avatar_file -> avatarFile: the entry point's name
     string(REGEX MATCHALL "_[a-z]" parts "${kind}")
     set(entry "${kind}")

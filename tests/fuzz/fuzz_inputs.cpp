@@ -17,6 +17,7 @@
 #include "studies/lever_scenario.h"
 #include "studies/march_scenario.h"
 #include "studies/simulation_scenario.h"
+#include "studies/sweep_file.h"
 
 namespace dhsim::fuzz {
 namespace {
@@ -88,6 +89,10 @@ void stoFile(const uint8_t* data, size_t size) {
   });
 }
 
+void sweepFile(const uint8_t* data, size_t size) {
+  loadOrRefuse<studies::SweepFileError>(data, size, "sweep.yaml", studies::readSweepFile);
+}
+
 void commandLine(const uint8_t* data, size_t size) {
   std::vector<std::string> args{"dhsim"};
   std::istringstream lines(std::string(reinterpret_cast<const char*>(data), size));
@@ -110,6 +115,7 @@ const std::vector<FuzzInput>& fuzzInputs() {
       {"ergonomics_scenario", ergonomicsScenario},
       {"physiology_scenario", physiologyScenario},
       {"sto_file", stoFile},
+      {"sweep_file", sweepFile},
       {"command_line", commandLine},
   };
   return inputs;

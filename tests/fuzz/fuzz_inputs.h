@@ -29,6 +29,7 @@ void fitnessTestScenario(const uint8_t* data, size_t size);
 void ergonomicsScenario(const uint8_t* data, size_t size);
 void physiologyScenario(const uint8_t* data, size_t size);
 void stoFile(const uint8_t* data, size_t size);
+void sweepFile(const uint8_t* data, size_t size);
 /// Arguments separated by newlines, parsed (not run) as `dhsim ARGS`.
 void commandLine(const uint8_t* data, size_t size);
 

@@ -27,9 +27,15 @@ CommandRun runDhsim(const std::string& args, const std::string& redirect) {
 }
 
 CommandRun runDhsimOnMpi(int ranks, const std::string& args) {
-  return runShell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
-                  std::string(DHSIM_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) +
-                  " " + DHSIM_BINARY_DIR + "/bin/dhsim " + args + " 2>&1");
+  // Under AddressSanitizer the ranks' leak check is off: Open MPI's components are shared objects
+  // it opens and closes again in MPI_Finalize, so what they keep for the life of the process is
+  // reported against "<unknown module>" and cannot be told from a leak by library. The same sweep
+  // code is leak-checked through the local worker pool's tests.
+  return runShell(
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" "
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+      std::string(DHSIM_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " " +
+      DHSIM_BINARY_DIR + "/bin/dhsim " + args + " 2>&1");
 }
 
 }  // namespace dhsim::test

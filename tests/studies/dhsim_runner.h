@@ -15,7 +15,7 @@ struct CommandRun {
 CommandRun runDhsim(const std::string& args, const std::string& redirect = "2>&1");
 
 /// Runs `mpiexec --oversubscribe -np ranks build/bin/dhsim args` (allowed to run as root, as CI
-/// does), both streams captured.
+/// does; AddressSanitizer's leak check off, see the definition), both streams captured.
 CommandRun runDhsimOnMpi(int ranks, const std::string& args);
 
 }  // namespace dhsim::test

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "models/body_dimensions.h"
 #include "studies/boundary_avatars.h"
@@ -95,10 +98,11 @@ scenario: hot-march
 axes:
   - {name: who, avatars: listed}
   - {name: load_kg, path: load.mass}
+  - {name: air, path: environment}
 design: list
 cases:
-  - {who: {sex: female, stature_m: 1.62, mass_kg: 61}, load_kg: 20}
-  - {who: {sex: male, percentile: 95}, load_kg: 35}
+  - {who: {sex: female, stature_m: 1.62, mass_kg: 61}, load_kg: 20, air: {air_temp_C: 20}}
+  - {who: {sex: male, percentile: 95}, load_kg: 35, air: {air_temp_C: 35, wind_m_s: 2}}
 )");
   const SweepFile sweep = readSweepFile(file.string());
   ASSERT_EQ(sweep.cases.size(), 2u);
@@ -111,6 +115,33 @@ cases:
   EXPECT_EQ(sweep.cases[1].scenario["person"]["percentile"].as<int>(), 95);
   EXPECT_DOUBLE_EQ(sweep.cases[1].scenario["load"]["mass"].as<double>(), 35.0);
   EXPECT_EQ(sweep.cases[1].scenario["load"]["placement"].as<std::string>(), "backpack");
+  // A whole section replaced: only the fields the case gives.
+  const YAML::Node& air = sweep.cases[1].scenario["environment"];
+  EXPECT_EQ(air.size(), 2u);
+  EXPECT_DOUBLE_EQ(air["air_temp_C"].as<double>(), 35.0);
+  EXPECT_DOUBLE_EQ(air["wind_m_s"].as<double>(), 2.0);
+  EXPECT_EQ(sweep.cases[0].labels[2], "{air_temp_C: 20}");
+}
+
+TEST(SweepFile, APhysiologyPersonTakesAReferenceBodyAsItsStatureAndMass) {
+  const fs::path dir = freshDir("physiology");
+  writeFile(dir / "base.yaml", "person: {sex: male, age_years: 30}\nduration_s: 60\n");
+  const fs::path file = writeFile(dir / "sweep.yaml", R"(
+study: physiology
+scenario: base.yaml
+axes:
+  - {name: who, avatars: [{sex: female, percentile: 95}]}
+)");
+  const SweepFile sweep = readSweepFile(file.string());
+  ASSERT_EQ(sweep.cases.size(), 1u);
+  const YAML::Node& person = sweep.cases[0].scenario["person"];
+  const auto body = dhsim::models::presetBody(dhsim::models::Sex::Female, 95);
+  EXPECT_EQ(person["sex"].as<std::string>(), "female");
+  EXPECT_FALSE(person["percentile"]);
+  EXPECT_DOUBLE_EQ(person["stature_m"].as<double>(), body.stature_m);
+  EXPECT_DOUBLE_EQ(person["mass_kg"].as<double>(), body.mass_kg);
+  EXPECT_EQ(person["age_years"].as<int>(), 30);
+  EXPECT_EQ(sweep.cases[0].labels[0], "female p95");
 }
 
 TEST(SweepFile, TheBoundaryAvatarsSitAtTheWhoCutPoints) {
@@ -316,6 +347,62 @@ TEST(SweepCommand, AFailedCaseIsARowWithItsReasonAndAResumeRunsOnlyWhatIsMissing
   EXPECT_EQ(fs::last_write_time(out / "records" / "case-0001.json"), untouched);
   EXPECT_TRUE(fs::exists(out / "cases" / "case-0002" / "summary.json"));
   EXPECT_EQ(readText(out / "sweep.csv"), table);
+}
+
+TEST(SweepCommand, AKilledSweepResumesWhereItStopped) {
+  const fs::path dir = freshDir("killed");
+  const fs::path file = cabSweep(dir, true);
+  const CommandRun whole = runDhsim("sweep --quiet --jobs 2 --scenario " + file.string() +
+                                    " --out " + (dir / "whole").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+
+  // Killed (SIGKILL: no clean-up) part of the way; whatever it finished has its record.
+  const fs::path out = dir / "killed";
+  const std::string sweep_cmd = std::string(DHSIM_BINARY_DIR) +
+                                "/bin/dhsim sweep --quiet --jobs 1 --scenario " + file.string() +
+                                " --out " + out.string();
+  std::system(("timeout -s KILL 0.4 " + sweep_cmd + " > /dev/null 2>&1").c_str());
+  // The case it was running when killed carries on alone; let it end.
+  for (int i = 0; i < 600; ++i) {
+    // "[c]ases" matches the case's --out, not this shell's own command line.
+    if (std::system(("pgrep -f '" + out.string() + "/[c]ases' > /dev/null").c_str()) != 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  size_t complete = 0;
+  if (fs::exists(out / "records")) {
+    for (const auto& entry : fs::directory_iterator(out / "records"))
+      complete += entry.path().extension() == ".json";
+  }
+  EXPECT_FALSE(fs::exists(out / "sweep.csv"));
+  EXPECT_LT(complete, 9u) << "the sweep ended before it was killed";
+  const CommandRun resumed =
+      runDhsim("sweep --resume --scenario " + file.string() + " --out " + out.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  if (complete > 0) {
+    EXPECT_NE(resumed.output.find("(" + std::to_string(complete) + " complete, resumed)"),
+              std::string::npos)
+        << resumed.output;
+  }
+  EXPECT_EQ(readText(out / "sweep.csv"), readText(dir / "whole" / "sweep.csv"));
+}
+
+TEST(SweepCommand, TheBuiltInExampleRunsByItsName) {
+  const fs::path dir = freshDir("example");
+  const CommandRun run = runDhsim("sweep --quiet --scenario cab-sweep --out " + dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("12 cases, 0 failed"), std::string::npos) << run.output;
+  const nlohmann::json table = nlohmann::json::parse(readText(dir / "sweep.json"));
+  EXPECT_EQ(table["plots"].size(), 2u);
+  // A taller operator reaches the same button with less joint displacement (the plot's story).
+  double smallest = 0, tallest = 0;
+  for (const nlohmann::json& row : table["rows"]) {
+    if (row["axes"]["button_z_m"] != "1.00") continue;
+    if (row["axes"]["avatar"] == "female p5")
+      smallest = row["values"]["joint_displacement"].get<double>();
+    if (row["axes"]["avatar"] == "male p95")
+      tallest = row["values"]["joint_displacement"].get<double>();
+  }
+  EXPECT_GT(smallest, tallest);
 }
 
 TEST(SweepCommand, BadInputIsNamedWithExitTwo) {
