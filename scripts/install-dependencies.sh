@@ -9,7 +9,7 @@ packages=(
   libsimbody-dev coinor-libipopt-dev libeigen3-dev libsundials-dev libassimp-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libplplot-dev plplot-driver-cairo
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
   # Open MPI: `mpirun dhsim sweep` across ranks and machines.
   libopenmpi-dev openmpi-bin
   # Serial OpenBLAS replaces the reference BLAS under MUMPS: measured on a 30-DOF, 101-point

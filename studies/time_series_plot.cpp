@@ -47,6 +47,27 @@ std::pair<double, double> range(const std::vector<std::vector<double>>& ys) {
   return {lo - pad, hi + pad};
 }
 
+/// Text height of the legend's entries, as a fraction of the default character height.
+constexpr double kLegendTextScale = 0.7;
+
+/// The plot area's right edge (normalized page units) that leaves room for the legend beside it:
+/// 0.76 of the page, or less for long entries. An entry's width is estimated from its characters:
+/// the sans-serif font averages 0.64 of the character height per character (measured on the
+/// PNGs), taken at 0.67 to spare a margin.
+double plotRightEdgeForLegend(const std::vector<std::string>& legend) {
+  PLFLT default_height_mm = 0.0, height_mm = 0.0, x0_mm = 0.0, x1_mm = 0.0, y0_mm = 0.0,
+        y1_mm = 0.0;
+  plgchr(&default_height_mm, &height_mm);
+  plgspa(&x0_mm, &x1_mm, &y0_mm, &y1_mm);
+  size_t longest = 0;
+  for (const std::string& entry : legend) longest = std::max(longest, entry.size());
+  const double char_width = 0.67 * kLegendTextScale * height_mm / (x1_mm - x0_mm);
+  // The legend's offset from the plot (0.01), its line samples (0.06), the text's offset and the
+  // box's margins (about three characters), the text, and 0.01 of page to spare.
+  const double legend_width = 0.01 + 0.06 + (3.0 + static_cast<double>(longest)) * char_width;
+  return std::min(0.76, 0.99 - legend_width);
+}
+
 }  // namespace
 
 void plotTimeSeries(const std::string& path_png, const std::string& title,
@@ -61,7 +82,7 @@ void plotTimeSeries(const std::string& path_png, const std::string& title,
   if (legend.empty()) {
     plvsta();
   } else {
-    plvpor(0.10, 0.76, 0.12, 0.90);
+    plvpor(0.10, plotRightEdgeForLegend(legend), 0.12, 0.90);
   }
   plwind(x_lo, x_hi, y_lo, y_hi);
   plcol0(1);
@@ -107,8 +128,8 @@ void plotTimeSeries(const std::string& path_png, const std::string& title,
     plcol0(1);
     pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
              PL_POSITION_OUTSIDE | PL_POSITION_RIGHT, 0.01, 0.0, 0.06, 0, 1, 1, 0, 0, n,
-             opts.data(), 1.0, 0.7, 2.0, 0.0, colors.data(), text_ptrs.data(), nullptr, nullptr,
-             nullptr, nullptr, colors.data(), styles.data(), widths.data(), zeros.data(),
+             opts.data(), 1.0, kLegendTextScale, 2.0, 0.0, colors.data(), text_ptrs.data(), nullptr,
+             nullptr, nullptr, nullptr, colors.data(), styles.data(), widths.data(), zeros.data(),
              scales.data(), zeros.data(), symbols.data());
   }
   page.finish();

@@ -1,5 +1,7 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
+# libpng reads the plots back in the plot tests (PNG::PNG).
+find_package(PNG REQUIRED)
 
 # Each test's time limit, s: a guard against hangs. Sanitized builds run the gait solves of the
 # study tests 5-25 times slower (the instrumented callbacks, and Ipopt taking other paths), the

@@ -24,5 +24,6 @@ dhsim_add_test(dhsim_studies_tests
     result_folder_test.cpp
     input_ranges_test.cpp
     sweep_test.cpp
-  LIBS dhsim_studies dhsim_test_support nlohmann_json::nlohmann_json assimp::assimp)
+    time_series_plot_test.cpp
+  LIBS dhsim_studies dhsim_test_support nlohmann_json::nlohmann_json assimp::assimp PNG::PNG)
 add_dependencies(dhsim_studies_tests dhsim)
