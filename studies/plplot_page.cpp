@@ -12,9 +12,9 @@ namespace {
 
 std::mutex plplot_mutex;
 
-/// True when PLplot has the pngcairo device (package plplot-driver-cairo). Without it plsdev()
-/// would list the devices on stdout and ask for one on stdin.
-bool hasPngCairoDevice() {
+/// True when PLplot has the file device `name` (pngcairo, svgcairo: package plplot-driver-cairo).
+/// Without it plsdev() would list the devices on stdout and ask for one on stdin.
+bool hasFileDevice(const std::string& name) {
   constexpr int kMaxDevices = 128;
   const char* menus[kMaxDevices];
   const char* names[kMaxDevices];
@@ -23,7 +23,7 @@ bool hasPngCairoDevice() {
   int n = kMaxDevices;
   plgFileDevs(&menus_p, &names_p, &n);
   for (int i = 0; i < n; ++i) {
-    if (names[i] && std::string(names[i]) == "pngcairo") return true;
+    if (names[i] && names[i] == name) return true;
   }
   return false;
 }
@@ -34,24 +34,26 @@ struct PlplotPage::Lock {
   std::lock_guard<std::mutex> guard{plplot_mutex};
 };
 
-PlplotPage::PlplotPage(const std::string& path_png, int width_px, int height_px,
+PlplotPage::PlplotPage(const std::string& path, int width_px, int height_px,
                        const std::string& caller)
-    : path_png_(path_png), caller_(caller) {
+    : path_(path), caller_(caller) {
   // PLplot asks on stdin for another name and then exits the process when it cannot open the
   // file: make sure it can.
-  if (!std::ofstream(path_png, std::ios::binary | std::ios::trunc)) {
-    throw std::runtime_error(caller_ + ": cannot write " + path_png);
+  if (!std::ofstream(path, std::ios::binary | std::ios::trunc)) {
+    throw std::runtime_error(caller_ + ": cannot write " + path);
   }
   lock_ = std::make_unique<Lock>();
-  if (!hasPngCairoDevice()) {
-    throw std::runtime_error(caller_ +
-                             ": PLplot has no pngcairo device (install plplot-driver-cairo)");
+  const std::string device =
+      std::filesystem::path(path).extension() == ".svg" ? "svgcairo" : "pngcairo";
+  if (!hasFileDevice(device)) {
+    throw std::runtime_error(caller_ + ": PLplot has no " + device +
+                             " device (install plplot-driver-cairo)");
   }
   PLINT stream = 0;
   plmkstrm(&stream);
   if (stream < 0) throw std::runtime_error(caller_ + ": PLplot has no free stream");
-  plsdev("pngcairo");
-  plsfnam(path_png.c_str());
+  plsdev(device.c_str());
+  plsfnam(path.c_str());
   plspage(0.0, 0.0, width_px, height_px, 0, 0);
   plscolbg(255, 255, 255);
   plscol0(1, 0, 0, 0);
@@ -68,8 +70,22 @@ void PlplotPage::finish() {
   plend1();
   open_ = false;
   std::error_code ec;
-  if (!std::filesystem::exists(path_png_, ec) || std::filesystem::file_size(path_png_, ec) == 0) {
-    throw std::runtime_error(caller_ + ": PLplot did not write " + path_png_);
+  if (!std::filesystem::exists(path_, ec) || std::filesystem::file_size(path_, ec) == 0) {
+    throw std::runtime_error(caller_ + ": PLplot did not write " + path_);
+  }
+}
+
+std::string svgPathOf(const std::string& path_png) {
+  std::filesystem::path p(path_png);
+  return (p.extension() == ".png" ? p.replace_extension(".svg") : p += ".svg").string();
+}
+
+void drawPngAndSvg(const std::string& path_png, int width_px, int height_px,
+                   const std::string& caller, const std::function<void()>& draw) {
+  for (const std::string& path : {path_png, svgPathOf(path_png)}) {
+    PlplotPage page(path, width_px, height_px, caller);
+    draw();
+    page.finish();
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// One PNG page drawn with PLplot's cairo driver (no display needed). PLplot keeps global state,
-// so a page holds a process-wide lock from construction to finish(): one page at a time.
+// One PNG or SVG page drawn with PLplot's cairo driver (no display needed). PLplot keeps global
+// state, so a page holds a process-wide lock from construction to finish(): one page at a time.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -9,10 +10,11 @@ namespace dhsim::studies {
 
 class PlplotPage {
  public:
-  /// Opens `path_png` (width x height pixels, white background, colour 1 black) and selects it as
-  /// PLplot's current stream. `caller` names the plot in error messages. Throws
-  /// std::runtime_error when the file cannot be written or PLplot has no pngcairo device.
-  PlplotPage(const std::string& path_png, int width_px, int height_px, const std::string& caller);
+  /// Opens `path` (width x height pixels, white background, colour 1 black) and selects it as
+  /// PLplot's current stream: an SVG (svgcairo) for a name ending in .svg, else a PNG
+  /// (pngcairo). `caller` names the plot in error messages. Throws std::runtime_error when the
+  /// file cannot be written or PLplot has no such device.
+  PlplotPage(const std::string& path, int width_px, int height_px, const std::string& caller);
   /// Ends the stream if finish() was not reached (an exception while drawing).
   ~PlplotPage();
   PlplotPage(const PlplotPage&) = delete;
@@ -24,9 +26,17 @@ class PlplotPage {
  private:
   struct Lock;
   std::unique_ptr<Lock> lock_;
-  std::string path_png_, caller_;
+  std::string path_, caller_;
   bool open_ = false;
 };
+
+/// Draws one plot twice with `draw` (the PLplot calls after the page is open): as `path_png` and
+/// as the SVG beside it (the same name ending in .svg instead of .png). Throws as PlplotPage.
+void drawPngAndSvg(const std::string& path_png, int width_px, int height_px,
+                   const std::string& caller, const std::function<void()>& draw);
+
+/// The SVG beside a PNG: `path_png` with .svg for its .png (or .svg added).
+std::string svgPathOf(const std::string& path_png);
 
 /// `text` with PLplot's escape character ('#') doubled, to be drawn as written.
 std::string plplotText(const std::string& text);

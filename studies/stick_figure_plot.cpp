@@ -68,30 +68,30 @@ void plotSagittalStickFigures(const std::string& path_png, const std::string& ti
   const int height_px =
       std::clamp(static_cast<int>(std::lround(width_px * aspect * 0.85 + 90.0)), 300, 1400);
 
-  PlplotPage page(path_png, width_px, height_px, "plotSagittalStickFigures");
-  plscol0(2, 200, 30, 30);
-  plscol0(3, 60, 90, 200);
-  plscol0(4, 150, 150, 150);
-  plvasp(aspect);
-  plwind(x_lo, x_hi, z_lo, z_hi);
-  plcol0(4);
-  plwidth(1.0);
-  PLFLT ground_x[2] = {x_lo, x_hi}, ground_z[2] = {0.0, 0.0};
-  plline(2, ground_x, ground_z);
-  for (Side side : {Side::left, Side::midline, Side::right}) {
-    plcol0(side == Side::right ? 2 : side == Side::left ? 3 : 1);
-    plwidth(side == Side::midline ? 2.0 : 1.5);
-    for (const Line& l : lines) {
-      if (l.side != side) continue;
-      PLFLT x[2] = {l.from.x(), l.to.x()}, z[2] = {l.from.y(), l.to.y()};
-      plline(2, x, z);
+  drawPngAndSvg(path_png, width_px, height_px, "plotSagittalStickFigures", [&] {
+    plscol0(2, 200, 30, 30);
+    plscol0(3, 60, 90, 200);
+    plscol0(4, 150, 150, 150);
+    plvasp(aspect);
+    plwind(x_lo, x_hi, z_lo, z_hi);
+    plcol0(4);
+    plwidth(1.0);
+    PLFLT ground_x[2] = {x_lo, x_hi}, ground_z[2] = {0.0, 0.0};
+    plline(2, ground_x, ground_z);
+    for (Side side : {Side::left, Side::midline, Side::right}) {
+      plcol0(side == Side::right ? 2 : side == Side::left ? 3 : 1);
+      plwidth(side == Side::midline ? 2.0 : 1.5);
+      for (const Line& l : lines) {
+        if (l.side != side) continue;
+        PLFLT x[2] = {l.from.x(), l.to.x()}, z[2] = {l.from.y(), l.to.y()};
+        plline(2, x, z);
+      }
     }
-  }
-  plwidth(1.0);
-  plcol0(1);
-  plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-  pllab("x (m, forward)", "z (m, up)", plplotText(title).c_str());
-  page.finish();
+    plwidth(1.0);
+    plcol0(1);
+    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    pllab("x (m, forward)", "z (m, up)", plplotText(title).c_str());
+  });
 }
 
 }  // namespace dhsim::studies

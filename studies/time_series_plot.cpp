@@ -78,61 +78,61 @@ void plotTimeSeries(const std::string& path_png, const std::string& title,
   const auto [y_lo, y_hi] = range(ys);
   const double x_lo = *std::min_element(x.begin(), x.end());
   const double x_hi = *std::max_element(x.begin(), x.end());
-  PlplotPage page(path_png, 800, 500, "plotTimeSeries");
-  if (legend.empty()) {
-    plvsta();
-  } else {
-    plvpor(0.10, plotRightEdgeForLegend(legend), 0.12, 0.90);
-  }
-  plwind(x_lo, x_hi, y_lo, y_hi);
-  plcol0(1);
-  plbox("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
-  pllab(plplotText(x_label).c_str(), plplotText(y_label).c_str(), plplotText(title).c_str());
-
-  static const PLINT kColors[] = {9, 3, 10, 8, 12, 13, 14, 4, 11, 7};
-  const size_t n_colors = sizeof kColors / sizeof kColors[0];
-  std::vector<PLINT> colors(ys.size());
-  for (size_t i = 0; i < ys.size(); ++i) {
-    colors[i] = kColors[i % n_colors];
-    plcol0(colors[i]);
-    plwidth(2.0);
-    // Runs of finite values as lines, a lone finite value as a circle; the rest left out.
-    for (size_t begin = 0; begin < x.size();) {
-      if (!std::isfinite(ys[i][begin])) {
-        ++begin;
-        continue;
-      }
-      size_t end = begin;
-      while (end < x.size() && std::isfinite(ys[i][end])) ++end;
-      const PLINT n = static_cast<PLINT>(end - begin);
-      if (n == 1) {
-        plpoin(1, &x[begin], &ys[i][begin], 4);
-      } else {
-        plline(n, &x[begin], &ys[i][begin]);
-      }
-      begin = end;
+  drawPngAndSvg(path_png, 800, 500, "plotTimeSeries", [&] {
+    if (legend.empty()) {
+      plvsta();
+    } else {
+      plvpor(0.10, plotRightEdgeForLegend(legend), 0.12, 0.90);
     }
-  }
-  plwidth(1.0);
-
-  if (!legend.empty()) {
-    const PLINT n = static_cast<PLINT>(legend.size());
-    std::vector<std::string> texts;
-    for (const auto& entry : legend) texts.push_back(plplotText(entry));
-    std::vector<const char*> text_ptrs;
-    for (const auto& t : texts) text_ptrs.push_back(t.c_str());
-    std::vector<PLINT> opts(n, PL_LEGEND_LINE), styles(n, 1), zeros(n, 0);
-    std::vector<PLFLT> widths(n, 2.0), scales(n, 1.0);
-    std::vector<const char*> symbols(n, "");
-    PLFLT legend_w = 0.0, legend_h = 0.0;
+    plwind(x_lo, x_hi, y_lo, y_hi);
     plcol0(1);
-    pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-             PL_POSITION_OUTSIDE | PL_POSITION_RIGHT, 0.01, 0.0, 0.06, 0, 1, 1, 0, 0, n,
-             opts.data(), 1.0, kLegendTextScale, 2.0, 0.0, colors.data(), text_ptrs.data(), nullptr,
-             nullptr, nullptr, nullptr, colors.data(), styles.data(), widths.data(), zeros.data(),
-             scales.data(), zeros.data(), symbols.data());
-  }
-  page.finish();
+    plbox("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
+    pllab(plplotText(x_label).c_str(), plplotText(y_label).c_str(), plplotText(title).c_str());
+
+    static const PLINT kColors[] = {9, 3, 10, 8, 12, 13, 14, 4, 11, 7};
+    const size_t n_colors = sizeof kColors / sizeof kColors[0];
+    std::vector<PLINT> colors(ys.size());
+    for (size_t i = 0; i < ys.size(); ++i) {
+      colors[i] = kColors[i % n_colors];
+      plcol0(colors[i]);
+      plwidth(2.0);
+      // Runs of finite values as lines, a lone finite value as a circle; the rest left out.
+      for (size_t begin = 0; begin < x.size();) {
+        if (!std::isfinite(ys[i][begin])) {
+          ++begin;
+          continue;
+        }
+        size_t end = begin;
+        while (end < x.size() && std::isfinite(ys[i][end])) ++end;
+        const PLINT n = static_cast<PLINT>(end - begin);
+        if (n == 1) {
+          plpoin(1, &x[begin], &ys[i][begin], 4);
+        } else {
+          plline(n, &x[begin], &ys[i][begin]);
+        }
+        begin = end;
+      }
+    }
+    plwidth(1.0);
+
+    if (!legend.empty()) {
+      const PLINT n = static_cast<PLINT>(legend.size());
+      std::vector<std::string> texts;
+      for (const auto& entry : legend) texts.push_back(plplotText(entry));
+      std::vector<const char*> text_ptrs;
+      for (const auto& t : texts) text_ptrs.push_back(t.c_str());
+      std::vector<PLINT> opts(n, PL_LEGEND_LINE), styles(n, 1), zeros(n, 0);
+      std::vector<PLFLT> widths(n, 2.0), scales(n, 1.0);
+      std::vector<const char*> symbols(n, "");
+      PLFLT legend_w = 0.0, legend_h = 0.0;
+      plcol0(1);
+      pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+               PL_POSITION_OUTSIDE | PL_POSITION_RIGHT, 0.01, 0.0, 0.06, 0, 1, 1, 0, 0, n,
+               opts.data(), 1.0, kLegendTextScale, 2.0, 0.0, colors.data(), text_ptrs.data(),
+               nullptr, nullptr, nullptr, nullptr, colors.data(), styles.data(), widths.data(),
+               zeros.data(), scales.data(), zeros.data(), symbols.data());
+    }
+  });
 }
 
 }  // namespace dhsim::studies

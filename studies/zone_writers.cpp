@@ -80,43 +80,44 @@ void plotZoneSlice(const ZoneResult& z, int m, int iz, const std::string& path_p
   const double x0 = z.lower_G_m.x() - 0.5 * dx, x1 = z.lower_G_m.x() + (nx - 0.5) * dx;
   const double y0 = z.lower_G_m.y() - 0.5 * dy, y1 = z.lower_G_m.y() + (ny - 0.5) * dy;
 
-  PlplotPage page(path_png, 800, 640, "plotZoneSlice");
-  plscol0(2, 220, 30, 30);
-  plvpor(0.10, 0.78, 0.12, 0.90);
-  plwind(x0, x1, y0, y1);
-  for (int iy = 0; iy < ny; ++iy) {
-    for (int ix = 0; ix < nx; ++ix) {
-      const int i = z.index(ix, iy, iz);
-      const int g = z.gray[m][i];
-      if (g == kUnreachableGray) {
-        plcol0(2);
-      } else {
-        plscol0(15, g, g, g);
-        plcol0(15);
+  drawPngAndSvg(path_png, 800, 640, "plotZoneSlice", [&] {
+    plscol0(2, 220, 30, 30);
+    plvpor(0.10, 0.78, 0.12, 0.90);
+    plwind(x0, x1, y0, y1);
+    for (int iy = 0; iy < ny; ++iy) {
+      for (int ix = 0; ix < nx; ++ix) {
+        const int i = z.index(ix, iy, iz);
+        const int g = z.gray[m][i];
+        if (g == kUnreachableGray) {
+          plcol0(2);
+        } else {
+          plscol0(15, g, g, g);
+          plcol0(15);
+        }
+        const Eigen::Vector3d& p = z.points_G_m[i];
+        fillRect(p.x() - 0.5 * dx, p.x() + 0.5 * dx, p.y() - 0.5 * dy, p.y() + 0.5 * dy);
       }
-      const Eigen::Vector3d& p = z.points_G_m[i];
-      fillRect(p.x() - 0.5 * dx, p.x() + 0.5 * dx, p.y() - 0.5 * dy, p.y() + 0.5 * dy);
     }
-  }
-  plcol0(1);
-  plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-  char heading[256];
-  std::snprintf(heading, sizeof heading, "%s, z = %.3f m", title.c_str(),
-                z.lower_G_m.z() + iz * z.spacing_m.z());
-  pllab("x (m, forward)", "y (m, left)", heading);
-  // Colour bar: gray level 0 (best) to 255 (the worst reachable point); red: unreachable.
-  plvpor(0.84, 0.88, 0.12, 0.90);
-  plwind(0.0, 1.0, 0.0, 255.0);
-  for (int k = 0; k < 64; ++k) {
-    const int g = static_cast<int>(std::lround(255.0 * (k + 0.5) / 64.0));
-    plscol0(15, g, g, g);
-    plcol0(15);
-    fillRect(0.0, 1.0, 255.0 * k / 64.0, 255.0 * (k + 1) / 64.0);
-  }
-  plcol0(1);
-  plbox("bc", 0.0, 0, "bcmstv", 0.0, 0);
-  plmtex("r", 4.5, 0.5, 0.5, (z.measures[m] + " gray level (255 worst; red: unreachable)").c_str());
-  page.finish();
+    plcol0(1);
+    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    char heading[256];
+    std::snprintf(heading, sizeof heading, "%s, z = %.3f m", title.c_str(),
+                  z.lower_G_m.z() + iz * z.spacing_m.z());
+    pllab("x (m, forward)", "y (m, left)", heading);
+    // Colour bar: gray level 0 (best) to 255 (the worst reachable point); red: unreachable.
+    plvpor(0.84, 0.88, 0.12, 0.90);
+    plwind(0.0, 1.0, 0.0, 255.0);
+    for (int k = 0; k < 64; ++k) {
+      const int g = static_cast<int>(std::lround(255.0 * (k + 0.5) / 64.0));
+      plscol0(15, g, g, g);
+      plcol0(15);
+      fillRect(0.0, 1.0, 255.0 * k / 64.0, 255.0 * (k + 1) / 64.0);
+    }
+    plcol0(1);
+    plbox("bc", 0.0, 0, "bcmstv", 0.0, 0);
+    plmtex("r", 4.5, 0.5, 0.5,
+           (z.measures[m] + " gray level (255 worst; red: unreachable)").c_str());
+  });
 }
 
 }  // namespace dhsim::studies

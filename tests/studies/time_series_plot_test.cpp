@@ -1,10 +1,13 @@
-// The line plots' PNGs: a legend of long entries stays inside the image.
+// The line plots' files: a PNG whose legend of long entries stays inside the image, and the same
+// plot as SVG beside it.
 
 #include <gtest/gtest.h>
 #include <png.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +25,13 @@ struct Image {
     return p[0] == 255 && p[1] == 255 && p[2] == 255;
   }
 };
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 Image readPng(const fs::path& file) {
   png_image image{};
@@ -47,7 +57,7 @@ int whiteColumnsAtTheRight(const Image& image) {
   return columns;
 }
 
-TEST(TimeSeriesPlot, ALegendOfLongNamesStaysInsideTheImage) {
+TEST(TimeSeriesPlot, ALegendOfLongNamesStaysInsideTheImageAndAnSvgComesBeside) {
   const fs::path dir = fs::temp_directory_path() / "dhsim_time_series_plot_test";
   fs::create_directories(dir);
   std::vector<double> t;
@@ -71,6 +81,12 @@ TEST(TimeSeriesPlot, ALegendOfLongNamesStaysInsideTheImage) {
     const int margin = whiteColumnsAtTheRight(image);
     EXPECT_GE(margin, 3) << legend.back();
     EXPECT_LT(margin, 60) << "the legend is not drawn, or leaves the page half empty";
+
+    const std::string svg = readText(fs::path(png).replace_extension(".svg"));
+    EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_NE(svg.find("viewBox=\"0 0 800 500\""), std::string::npos);
+    EXPECT_GT(svg.size(), 10000u);  // the lines, axes and glyphs are there
   }
 }
 
