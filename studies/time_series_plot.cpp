@@ -75,7 +75,8 @@ void plotTimeSeries(const std::string& path_png, const std::string& title,
                     const std::vector<double>& x, const std::vector<std::vector<double>>& ys,
                     const std::vector<std::string>& legend) {
   checkSeries(path_png, x, ys, legend);
-  const auto [y_lo, y_hi] = range(ys);
+  const std::pair<double, double> y_range = range(ys);
+  const double y_lo = y_range.first, y_hi = y_range.second;
   const double x_lo = *std::min_element(x.begin(), x.end());
   const double x_hi = *std::max_element(x.begin(), x.end());
   drawPngAndSvg(path_png, 800, 500, "plotTimeSeries", [&] {
