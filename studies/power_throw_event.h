@@ -11,18 +11,15 @@
 // less a small effort term. Both hands hold the one ball, so the two sides move alike
 // (bilateralCouplings).
 //
-// Not yet run by `dhsim fitness-test`: for the 50th-percentile male Ipopt reaches an acceptable
-// solution in 643 iterations (about 1 min) at a throw of 17.8 m, the ball released 1.40 m high at
-// 12.7 m/s and 37 deg; people throw 6-12 m (12.5 m scores 100 points). The motion swings the ball
-// up, down between the legs and up again; at release hips, knees, ankles, trunk, shoulders and
-// elbows all reach 1.00 of their dynamic strength, the trunk turning back at some 6 rad/s and the
-// shoulders flexing at 12. Before the spine's joints shared the trunk's shortening speed
-// (joint_strength.yaml), each carried the lumbar spine's strength at a quarter of its speed and the
-// throw ended in a whip of the spine at 21.9 m (3000 iterations); without the sides coupled the
-// right hand alone flung its half of the ball (shoulder at 21 rad/s) to 30-31 m. Joint torques
-// that rise and fall instantly (no activation dynamics or limit on the rate of torque
-// development) are the likeliest remaining excess; they need a published rate before the throw is
-// scored.
+// Not yet run by `dhsim fitness-test`: for the 50th-percentile male Ipopt reaches its 3000
+// iterations (about 3 min) at a throw of 21.9 m, the ball released 1.46 m high at 14.1 m/s and
+// 39 deg; people throw 6-12 m (12.5 m scores 100 points). The motion swings the ball up, down
+// between the legs and up again, and ends in a whip of the spine (one spine joint at 12 rad/s):
+// each of the four spine joints carries the whole lumbar spine's strength (150/250 N m), so the
+// trunk acts as four strong actuators in series. Without the sides coupled the right hand alone
+// flung its half of the ball (shoulder at 21 rad/s, the left arm at 8) to 30-31 m. A spine whose
+// strength is shared among its joints, and the release's speed checked against the strength's
+// fastest shortening, come before the throw is scored.
 
 #include <string>
 

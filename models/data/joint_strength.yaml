@@ -59,14 +59,6 @@
 # in series and the trunk is only as strong as its weakest joint; a quarter each would make the
 # trunk four times too weak. Likewise both neck joints hold the whole head. The upper joints carry
 # smaller loads, so in practice the lower ones bind.
-# The trunk's muscles span the whole lumbar spine, so they shorten with the whole spine's rate of
-# bending, which the four joints share: each joint's range is a quarter of the lumbar range, and
-# each spine curve's angle (peak_angle_deg, width) is already per joint. Their velocity shape is
-# therefore the generic one at a quarter of the speed (C4, C5 / 4, C6 x 4): the whole trunk bending
-# at speed omega, each joint at omega / 4, has the generic v(omega) at every joint, and the trunk's
-# power is one joint's, not four. Without it a thrown ball left the hands in a whip of the spine, one
-# joint at 12 rad/s at nearly isometric strength. The two neck joints likewise share the neck's rates
-# of flexion and rotation (C4, C5 / 2, C6 x 2); only the lower one bends.
 #
 # A curve may set its own `angle_floor` beside `anderson:` or `generic:` ({anderson: knee_flexion,
 # angle_floor: 0.1}); without it the file's angle_floor applies.
@@ -106,24 +98,24 @@ dofs:
     negative: {generic: {peak_Nm: 15, peak_angle_deg: 20, width: 1.2, source: estimate}}
   # --- spine: the whole trunk's strength at each of the four joints (see the header) ------------
   - match: spine?_flexion  # extension strongest with the trunk flexed (10 deg per joint = 40 total)
-    positive: {generic: {peak_Nm: 150, peak_angle_deg: 0, width: 2.0, c4: 0.370175, c5: 0.9225, c6: 1.3212, source: strength-and-contact.md (lumbar flexion)}}
-    negative: {generic: {peak_Nm: 250, peak_angle_deg: 10, width: 2.0, c4: 0.370175, c5: 0.9225, c6: 1.3212, source: strength-and-contact.md (lumbar extension)}}
+    positive: {generic: {peak_Nm: 150, peak_angle_deg: 0, width: 2.0, source: strength-and-contact.md (lumbar flexion)}}
+    negative: {generic: {peak_Nm: 250, peak_angle_deg: 10, width: 2.0, source: strength-and-contact.md (lumbar extension)}}
   - match: spine?_bending  # + to the left
-    positive: {generic: {peak_Nm: 150, peak_angle_deg: 0, width: 2.0, c4: 0.370175, c5: 0.9225, c6: 1.3212, source: estimate (as lumbar flexion)}}
-    negative: {generic: {peak_Nm: 150, peak_angle_deg: 0, width: 2.0, c4: 0.370175, c5: 0.9225, c6: 1.3212, source: estimate (as lumbar flexion)}}
+    positive: {generic: {peak_Nm: 150, peak_angle_deg: 0, width: 2.0, source: estimate (as lumbar flexion)}}
+    negative: {generic: {peak_Nm: 150, peak_angle_deg: 0, width: 2.0, source: estimate (as lumbar flexion)}}
   - match: spine?_rotation  # + to the left
-    positive: {generic: {peak_Nm: 70, peak_angle_deg: 0, width: 2.0, c4: 0.370175, c5: 0.9225, c6: 1.3212, source: estimate}}
-    negative: {generic: {peak_Nm: 70, peak_angle_deg: 0, width: 2.0, c4: 0.370175, c5: 0.9225, c6: 1.3212, source: estimate}}
+    positive: {generic: {peak_Nm: 70, peak_angle_deg: 0, width: 2.0, source: estimate}}
+    negative: {generic: {peak_Nm: 70, peak_angle_deg: 0, width: 2.0, source: estimate}}
   # --- neck: the whole neck's strength at both joints ---------------------------------------------
   - match: neck_*_flexion
-    positive: {generic: {peak_Nm: 30, peak_angle_deg: 0, width: 1.2, c4: 0.74035, c5: 1.845, c6: 0.6606, source: estimate}}
-    negative: {generic: {peak_Nm: 50, peak_angle_deg: 0, width: 1.2, c4: 0.74035, c5: 1.845, c6: 0.6606, source: estimate}}
+    positive: {generic: {peak_Nm: 30, peak_angle_deg: 0, width: 1.2, source: estimate}}
+    negative: {generic: {peak_Nm: 50, peak_angle_deg: 0, width: 1.2, source: estimate}}
   - match: neck_lower_bending
     positive: {generic: {peak_Nm: 35, peak_angle_deg: 0, width: 1.2, source: estimate}}
     negative: {generic: {peak_Nm: 35, peak_angle_deg: 0, width: 1.2, source: estimate}}
   - match: neck_*_rotation
-    positive: {generic: {peak_Nm: 15, peak_angle_deg: 0, width: 1.0, c4: 0.74035, c5: 1.845, c6: 0.6606, source: estimate}}
-    negative: {generic: {peak_Nm: 15, peak_angle_deg: 0, width: 1.0, c4: 0.74035, c5: 1.845, c6: 0.6606, source: estimate}}
+    positive: {generic: {peak_Nm: 15, peak_angle_deg: 0, width: 1.0, source: estimate}}
+    negative: {generic: {peak_Nm: 15, peak_angle_deg: 0, width: 1.0, source: estimate}}
   # --- arms -------------------------------------------------------------------------------------
   - match: clavicle_elevation_*  # + elevation (shrug) / depression, about the sternoclavicular joint
     positive: {generic: {peak_Nm: 80, peak_angle_deg: 0, width: 1.5, source: estimate}}

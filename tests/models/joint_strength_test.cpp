@@ -352,44 +352,6 @@ TEST(JointStrength, GenericVelocityShapeIsTheMeanOfAndersonsRows) {
   EXPECT_GT(c.velocityFactor(-1.0), 1.0);
 }
 
-// The trunk's and the neck's muscles span all the joints of their chain, so they shorten with the
-// chain's whole rate of bending: with the bend spread evenly over n joints in series, each joint
-// at omega / n must have the generic velocity factor of omega.
-TEST(JointStrength, JointsInSeriesShareTheirChainsShorteningSpeed) {
-  const AvatarModel m = avatar(false, presetBody(Sex::Male, 50));
-  const JointStrength s(m);
-  const StrengthCurve& generic = s.positiveCurve(m.dofIndex("shoulder_flexion_r"));
-  const std::vector<std::pair<std::string, std::string>> chains = {
-      {"spine", "_flexion"}, {"spine", "_bending"},  {"spine", "_rotation"},
-      {"neck_", "_flexion"}, {"neck_", "_rotation"}, {"neck_", "_bending"}};
-  auto startsWith = [](const std::string& text, const std::string& p) {
-    return text.rfind(p, 0) == 0;
-  };
-  auto endsWith = [](const std::string& text, const std::string& p) {
-    return text.size() >= p.size() && text.compare(text.size() - p.size(), p.size(), p) == 0;
-  };
-  int checked = 0;
-  for (const auto& [prefix, motion] : chains) {
-    std::vector<int> joints;
-    for (int k = 0; k < m.numDofs(); ++k) {
-      const std::string& name = m.dof(k).name;
-      if (startsWith(name, prefix) && endsWith(name, motion)) joints.push_back(k);
-    }
-    ASSERT_FALSE(joints.empty()) << prefix << "*" << motion;
-    const double n = static_cast<double>(joints.size());
-    for (int k : joints) {
-      for (const StrengthCurve* c : {&s.positiveCurve(k), &s.negativeCurve(k)}) {
-        for (double omega : {-4.0, -1.0, 0.5, 1.5, 3.0, 6.0, 12.0}) {
-          EXPECT_NEAR(c->velocityFactor(omega / n), generic.velocityFactor(omega), 1e-12)
-              << m.dof(k).name << " of " << n << " joints at " << omega << " rad/s";
-        }
-        ++checked;
-      }
-    }
-  }
-  EXPECT_EQ(checked, 2 * (12 + 5));
-}
-
 TEST(JointStrength, EveryActuatedDofOfBothModelsHasStrength) {
   for (bool hands : {false, true}) {
     for (Sex sex : {Sex::Male, Sex::Female}) {
@@ -408,14 +370,9 @@ TEST(JointStrength, EveryActuatedDofOfBothModelsHasStrength) {
           continue;
         }
         ++actuated;
-        // Up to 5 rad/s, or short of the joint's fastest shortening (a spine joint's is a quarter
-        // of the trunk's).
-        const double fastest = std::min(s.positiveCurve(k).maxConcentricSpeed_rad_s(),
-                                        s.negativeCurve(k).maxConcentricSpeed_rad_s());
-        const double speed = std::min(5.0, 0.9 * fastest);
         for (int i = 0; i < 200; ++i) {
           const double q = m.dof(k).lower + unit(rng) * (m.dof(k).upper - m.dof(k).lower);
-          const double u = speed * (2 * unit(rng) - 1);
+          const double u = -5 + 10 * unit(rng);
           EXPECT_GT(s.maxTorque(k, q, u), 0.0) << m.dof(k).name << " q " << q << " u " << u;
           EXPECT_LT(s.minTorque(k, q, u), 0.0) << m.dof(k).name << " q " << q << " u " << u;
         }
