@@ -16,21 +16,15 @@
 namespace dhsim::studies {
 namespace {
 
-/// Reads the sweep file and makes `layout`. Returns -1, or the exit code of bad input (2) or of a
-/// failure (1), the reason on `err`.
-int readSweep(const SweepCommandOptions& options, SweepFile& sweep, SweepLayout& layout,
-              std::ostream& err) {
+/// Runs one step of the set-up: -1 if it went through, else the exit code (2 for bad input: a
+/// malformed sweep file or a refused folder; 1 for any other failure), the reason on `err`.
+int setUpStep(std::ostream& err, const std::function<void()>& step) {
   try {
-    // A built-in sweep by its name (studies/scenarios/NAME.yaml), as the other commands take
-    // their scenarios.
-    const std::string builtin = builtinScenarioPath(options.sweep_file);
-    sweep = readSweepFile(!builtin.empty() && !std::filesystem::exists(options.sweep_file)
-                              ? builtin
-                              : options.sweep_file);
-    layout.dir = options.out_dir;
-    layout.executable =
-        options.executable.value_or(std::filesystem::read_symlink("/proc/self/exe").string());
+    step();
   } catch (const SweepFileError& e) {
+    err << "dhsim sweep: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
     err << "dhsim sweep: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
@@ -40,19 +34,24 @@ int readSweep(const SweepCommandOptions& options, SweepFile& sweep, SweepLayout&
   return -1;
 }
 
-/// Makes the sweep folder; returns -1 (the cases to run in `todo`) or an exit code.
+/// Reads the sweep file (or a built-in one by its name, studies/scenarios/NAME.yaml, as the other
+/// commands take their scenarios) and makes `layout`; -1 or an exit code.
+int readSweep(const SweepCommandOptions& options, SweepFile& sweep, SweepLayout& layout,
+              std::ostream& err) {
+  return setUpStep(err, [&] {
+    const std::string builtin = builtinScenarioPath(options.sweep_file);
+    sweep = readSweepFile(!builtin.empty() && !std::filesystem::exists(options.sweep_file)
+                              ? builtin
+                              : options.sweep_file);
+    layout.dir = options.out_dir;
+    layout.executable = std::filesystem::read_symlink("/proc/self/exe").string();
+  });
+}
+
+/// Makes the sweep folder; -1 (the cases to run in `todo`) or an exit code.
 int prepare(const SweepCommandOptions& options, const SweepFile& sweep, const SweepLayout& layout,
             std::vector<size_t>& todo, std::ostream& err) {
-  try {
-    todo = prepareSweepFolder(sweep, layout, options.resume);
-  } catch (const std::invalid_argument& e) {
-    err << "dhsim sweep: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    err << "dhsim sweep: " << e.what() << "\n";
-    return 1;
-  }
-  return -1;
+  return setUpStep(err, [&] { todo = prepareSweepFolder(sweep, layout, options.resume); });
 }
 
 /// The progress line after each case: cases done, failures, time spent and left.

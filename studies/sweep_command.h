@@ -9,12 +9,11 @@
 namespace dhsim::studies {
 
 struct SweepCommandOptions {
-  std::string sweep_file;                 ///< the sweep file
-  std::string out_dir;                    ///< the sweep folder
-  std::optional<int> jobs;                ///< cases run at once (default: the machine's cores)
-  bool resume = false;                    ///< run only the cases not yet complete in out_dir
-  bool quiet = false;                     ///< no progress lines on stderr
-  std::optional<std::string> executable;  ///< the dhsim that runs each case (default: this one)
+  std::string sweep_file;   ///< the sweep file
+  std::string out_dir;      ///< the sweep folder
+  std::optional<int> jobs;  ///< cases run at once (default: the machine's cores)
+  bool resume = false;      ///< run only the cases not yet complete in out_dir
+  bool quiet = false;       ///< no progress lines on stderr
 };
 
 /// Runs the command; returns the process exit code (0: every case ran, whether it succeeded or

@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -25,23 +24,12 @@ constexpr int kAssignTag = 2;
 /// How long an idle loop sleeps between looks for messages and finished processes, us.
 constexpr useconds_t kPollInterval_us = 2000;
 
-nlohmann::json toJson(size_t index, const SweepCaseResult& r) {
-  return {{"index", index},           {"id", r.id},
-          {"status", r.status},       {"reason", r.reason},
-          {"exit_code", r.exit_code}, {"wall_s", r.wall_s},
-          {"metrics", r.metrics},     {"worker", r.worker}};
-}
-
-SweepCaseResult fromJson(const nlohmann::json& j) {
-  SweepCaseResult r;
-  r.id = j.at("id").get<std::string>();
-  r.status = j.at("status").get<std::string>();
-  r.reason = j.at("reason").get<std::string>();
-  r.exit_code = j.at("exit_code").get<int>();
-  r.wall_s = j.at("wall_s").get<double>();
-  r.metrics = j.at("metrics");
-  r.worker = j.at("worker").get<std::string>();
-  return r;
+/// A worker's message: the case's index, its record and its headline numbers.
+nlohmann::json toMessage(size_t index, const SweepCaseResult& r) {
+  nlohmann::json j = sweepCaseRecordJson(r);
+  j["index"] = index;
+  j["metrics"] = r.metrics;
+  return j;
 }
 
 void sendText(const std::string& text, int to) {
@@ -53,12 +41,11 @@ void assign(int index, int to) {
 }
 
 /// Waits for a message with `tag` from `from` by polling, so that the wait takes no core.
-MPI_Status waitFor(int from, int tag) {
-  MPI_Status status;
+void waitFor(int from, int tag) {
   int flag = 0;
   while (true) {
-    MPI_Iprobe(from, tag, MPI_COMM_WORLD, &flag, &status);
-    if (flag) return status;
+    MPI_Iprobe(from, tag, MPI_COMM_WORLD, &flag, MPI_STATUS_IGNORE);
+    if (flag) return;
     ::usleep(kPollInterval_us);
   }
 }
@@ -71,7 +58,7 @@ std::vector<SweepCaseResult> runWorker(const SweepFile& sweep, const SweepLayout
     MPI_Recv(&index, 1, MPI_INT, 0, kAssignTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (index < 0) return {};
     const SweepCaseResult r = runSweepCase(sweep, static_cast<size_t>(index), layout);
-    sendText(toJson(static_cast<size_t>(index), r).dump(), 0);
+    sendText(toMessage(static_cast<size_t>(index), r).dump(), 0);
   }
 }
 
@@ -112,21 +99,7 @@ std::vector<SweepCaseResult> MpiSweepSession::run(
     const std::function<void(size_t, size_t)>& progress) const {
   if (rank_ != 0) return runWorker(sweep, layout);
 
-  std::vector<SweepCaseResult> results(sweep.cases.size());
-  const std::set<size_t> pending(todo.begin(), todo.end());
-  size_t done = 0, failed = 0;
-  for (size_t i = 0; i < sweep.cases.size(); ++i) {
-    if (pending.count(i)) continue;
-    results[i] = readSweepCaseRecord(sweep, i, layout);
-    ++done;
-    failed += results[i].status != "ok";
-  }
-  auto finished = [&](size_t i, SweepCaseResult r) {
-    failed += r.status != "ok";
-    results[i] = std::move(r);
-    ++done;
-    if (progress) progress(done, failed);
-  };
+  SweepTally tally(sweep, layout, todo, progress);
 
   using Clock = std::chrono::steady_clock;
   size_t next = 0;
@@ -147,9 +120,10 @@ std::vector<SweepCaseResult> MpiSweepSession::run(
       const pid_t pid = ::waitpid(static_cast<pid_t>(own_pid), &status, WNOHANG);
       if (pid == own_pid) {
         own_pid = -1;
-        finished(own_case,
-                 finishSweepCase(sweep, own_case, layout, status,
-                                 std::chrono::duration<double>(Clock::now() - own_start).count()));
+        tally.finished(
+            own_case,
+            finishSweepCase(sweep, own_case, layout, status,
+                            std::chrono::duration<double>(Clock::now() - own_start).count()));
         busy = true;
       } else if (pid < 0 && errno != EINTR) {
         throw std::runtime_error("waiting for case " + sweep.cases[own_case].id);
@@ -166,7 +140,9 @@ std::vector<SweepCaseResult> MpiSweepSession::run(
                MPI_STATUS_IGNORE);
       if (!text.empty()) {
         const nlohmann::json j = nlohmann::json::parse(text);
-        finished(j.at("index").get<size_t>(), fromJson(j));
+        SweepCaseResult r = sweepCaseFromRecordJson(j);
+        r.metrics = j.at("metrics");
+        tally.finished(j.at("index").get<size_t>(), std::move(r));
       }
       if (next < todo.size()) {
         assign(static_cast<int>(todo[next++]), status.MPI_SOURCE);
@@ -178,7 +154,7 @@ std::vector<SweepCaseResult> MpiSweepSession::run(
     }
     if (!busy) ::usleep(kPollInterval_us);
   }
-  return results;
+  return tally.take();
 }
 
 }  // namespace dhsim::studies

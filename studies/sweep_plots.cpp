@@ -1,5 +1,7 @@
 #include "studies/sweep_plots.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <limits>

@@ -14,6 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/simulation/trajectory_io.h"
+
 extern char** environ;
 
 namespace dhsim::studies {
@@ -36,18 +38,6 @@ std::string readText(const fs::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-/// Writes `text` to `path` through a temporary sibling and a rename.
-void writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
 }
 
 fs::path casePath(const SweepLayout& l, const std::string& id) {
@@ -141,8 +131,8 @@ std::vector<size_t> prepareSweepFolder(const SweepFile& sweep, const SweepLayout
   }
   for (const char* sub : {"cases", "scenarios", "records", "logs"})
     fs::create_directories(dir / sub);
-  writeAtomically(dir / kSweepMarker, "dhsim sweep " + sweep.name + "\n");
-  writeAtomically(dir / "sweep.yaml", readText(sweep.source));
+  engine::writeFileAtomically((dir / kSweepMarker).string(), "dhsim sweep " + sweep.name + "\n");
+  engine::writeFileAtomically((dir / "sweep.yaml").string(), readText(sweep.source));
   std::vector<size_t> todo;
   for (size_t i = 0; i < sweep.cases.size(); ++i) {
     const std::string& id = sweep.cases[i].id;
@@ -151,7 +141,7 @@ std::vector<size_t> prepareSweepFolder(const SweepFile& sweep, const SweepLayout
     const bool same = fs::exists(scenario) && readText(scenario) == text;
     if (resume && same && fs::exists(recordPath(layout, id))) continue;
     fs::remove(recordPath(layout, id));
-    if (!same) writeAtomically(scenario, text);
+    if (!same) engine::writeFileAtomically(scenario.string(), text);
     todo.push_back(i);
   }
   return todo;
@@ -164,7 +154,7 @@ long startSweepCase(const SweepFile& sweep, size_t index, const SweepLayout& lay
   const std::string log = logPath(layout, id).string();
   std::vector<std::string> args = {layout.executable, sweep.study, "--scenario",
                                    scenario,          "--out",     out};
-  if (layout.quiet_cases && sweep.study_spec->has_quiet) args.push_back("--quiet");
+  if (sweep.study_spec->has_quiet) args.push_back("--quiet");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -210,10 +200,8 @@ SweepCaseResult finishSweepCase(const SweepFile& sweep, size_t index, const Swee
   const std::string prefix = (fs::path(layout.dir) / "").string();
   for (size_t at; (at = r.reason.find(prefix)) != std::string::npos;)
     r.reason.erase(at, prefix.size());
-  const nlohmann::json record = {{"id", r.id},         {"status", r.status},
-                                 {"reason", r.reason}, {"exit_code", r.exit_code},
-                                 {"wall_s", r.wall_s}, {"worker", r.worker}};
-  writeAtomically(recordPath(layout, r.id), record.dump(2) + "\n");
+  engine::writeFileAtomically(recordPath(layout, r.id).string(),
+                              sweepCaseRecordJson(r).dump(2) + "\n");
   return r;
 }
 
@@ -228,38 +216,64 @@ SweepCaseResult runSweepCase(const SweepFile& sweep, size_t index, const SweepLa
   return finishSweepCase(sweep, index, layout, status, wall);
 }
 
+nlohmann::json sweepCaseRecordJson(const SweepCaseResult& r) {
+  return {{"id", r.id},         {"status", r.status},
+          {"reason", r.reason}, {"exit_code", r.exit_code},
+          {"wall_s", r.wall_s}, {"worker", r.worker}};
+}
+
+SweepCaseResult sweepCaseFromRecordJson(const nlohmann::json& j) {
+  SweepCaseResult r;
+  r.id = j.at("id").get<std::string>();
+  r.status = j.at("status").get<std::string>();
+  r.reason = j.at("reason").get<std::string>();
+  r.exit_code = j.at("exit_code").get<int>();
+  r.wall_s = j.at("wall_s").get<double>();
+  r.worker = j.at("worker").get<std::string>();
+  return r;
+}
+
 SweepCaseResult readSweepCaseRecord(const SweepFile& sweep, size_t index,
                                     const SweepLayout& layout) {
   SweepCaseResult r;
-  r.id = sweep.cases[index].id;
-  r.resumed = true;
   try {
-    const nlohmann::json j = nlohmann::json::parse(readText(recordPath(layout, r.id)));
-    r.status = j.at("status").get<std::string>();
-    r.reason = j.at("reason").get<std::string>();
-    r.exit_code = j.at("exit_code").get<int>();
-    r.wall_s = j.at("wall_s").get<double>();
-    r.worker = j.value("worker", "");
+    r = sweepCaseFromRecordJson(
+        nlohmann::json::parse(readText(recordPath(layout, sweep.cases[index].id))));
   } catch (const nlohmann::json::exception& e) {
+    r = SweepCaseResult{};
     r.status = "failed";
-    r.reason = "unreadable record " + recordPath(layout, r.id).string() + ": " + e.what();
+    r.reason =
+        "unreadable record " + recordPath(layout, sweep.cases[index].id).string() + ": " + e.what();
   }
+  r.id = sweep.cases[index].id;
   fillMetrics(sweep, layout, r);
   return r;
+}
+
+SweepTally::SweepTally(const SweepFile& sweep, const SweepLayout& layout,
+                       const std::vector<size_t>& todo,
+                       std::function<void(size_t, size_t)> progress)
+    : results_(sweep.cases.size()), progress_(std::move(progress)) {
+  const std::set<size_t> pending(todo.begin(), todo.end());
+  for (size_t i = 0; i < sweep.cases.size(); ++i) {
+    if (pending.count(i)) continue;
+    results_[i] = readSweepCaseRecord(sweep, i, layout);
+    ++done_;
+    failed_ += results_[i].status != "ok";
+  }
+}
+
+void SweepTally::finished(size_t index, SweepCaseResult result) {
+  failed_ += result.status != "ok";
+  results_[index] = std::move(result);
+  ++done_;
+  if (progress_) progress_(done_, failed_);
 }
 
 std::vector<SweepCaseResult> runSweepLocally(const SweepFile& sweep, const SweepLayout& layout,
                                              const std::vector<size_t>& todo, int jobs,
                                              const std::function<void(size_t, size_t)>& progress) {
-  std::vector<SweepCaseResult> results(sweep.cases.size());
-  std::set<size_t> pending(todo.begin(), todo.end());
-  size_t done = 0, failed = 0;
-  for (size_t i = 0; i < sweep.cases.size(); ++i) {
-    if (pending.count(i)) continue;
-    results[i] = readSweepCaseRecord(sweep, i, layout);
-    ++done;
-    failed += results[i].status != "ok";
-  }
+  SweepTally tally(sweep, layout, todo, progress);
   using Clock = std::chrono::steady_clock;
   std::map<pid_t, std::pair<size_t, Clock::time_point>> running;
   size_t next = 0;
@@ -279,13 +293,10 @@ std::vector<SweepCaseResult> runSweepLocally(const SweepFile& sweep, const Sweep
     if (it == running.end()) continue;
     const auto [i, start] = it->second;
     running.erase(it);
-    results[i] = finishSweepCase(sweep, i, layout, status,
-                                 std::chrono::duration<double>(Clock::now() - start).count());
-    ++done;
-    failed += results[i].status != "ok";
-    if (progress) progress(done, failed);
+    tally.finished(i, finishSweepCase(sweep, i, layout, status,
+                                      std::chrono::duration<double>(Clock::now() - start).count()));
   }
-  return results;
+  return tally.take();
 }
 
 void writeSweepTable(const SweepFile& sweep, const std::vector<SweepCaseResult>& results,
@@ -338,8 +349,8 @@ void writeSweepTable(const SweepFile& sweep, const std::vector<SweepCaseResult>&
       {"name", sweep.name}, {"study", sweep.study},           {"scenario", sweep.scenario_path},
       {"axes", axes},       {"cases", results.size()},        {"failed", failed},
       {"plots", plots},     {"plots_skipped", plots_skipped}, {"rows", rows}};
-  writeAtomically(fs::path(dir) / "sweep.csv", csv.str());
-  writeAtomically(fs::path(dir) / "sweep.json", table.dump(2) + "\n");
+  engine::writeFileAtomically((fs::path(dir) / "sweep.csv").string(), csv.str());
+  engine::writeFileAtomically((fs::path(dir) / "sweep.json").string(), table.dump(2) + "\n");
 }
 
 }  // namespace dhsim::studies

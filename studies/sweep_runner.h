@@ -32,15 +32,13 @@ struct SweepCaseResult {
   int exit_code = 0;   ///< the study's exit code; 128 + N when killed by signal N
   double wall_s = 0.0;
   std::string worker;      ///< SweepLayout::worker of the process that ran it
-  bool resumed = false;    ///< complete from an earlier run, not run again
   nlohmann::json metrics;  ///< column -> value
 };
 
 /// Where the cases go and how a case process is started.
 struct SweepLayout {
   std::string dir;         ///< the sweep folder
-  std::string executable;  ///< the dhsim binary that runs each case
-  bool quiet_cases = true;
+  std::string executable;  ///< the dhsim binary that runs each case (with --quiet where it has it)
   std::string worker = "local";  ///< who runs the cases, for the records ("rank 1 on host")
 };
 
@@ -62,9 +60,31 @@ SweepCaseResult finishSweepCase(const SweepFile& sweep, size_t index, const Swee
 /// Runs case `index` and waits for it.
 SweepCaseResult runSweepCase(const SweepFile& sweep, size_t index, const SweepLayout& layout);
 
-/// The recorded result of a complete case (resumed = true).
+/// The recorded result of a complete case.
 SweepCaseResult readSweepCaseRecord(const SweepFile& sweep, size_t index,
                                     const SweepLayout& layout);
+
+/// A case's ending as JSON (id, status, reason, exit_code, wall_s, worker; records/ID.json) and
+/// back (throwing nlohmann::json::exception for a malformed one; its metrics left empty).
+nlohmann::json sweepCaseRecordJson(const SweepCaseResult& result);
+SweepCaseResult sweepCaseFromRecordJson(const nlohmann::json& record);
+
+/// A sweep's results in its order as its cases end: the cases not to run read from their
+/// records at the start, the others stored as they finish, with the counts of the cases done and
+/// failed reported after each.
+class SweepTally {
+ public:
+  SweepTally(const SweepFile& sweep, const SweepLayout& layout, const std::vector<size_t>& todo,
+             std::function<void(size_t, size_t)> progress);
+  /// Stores the result of case `index` and calls progress(done, failed).
+  void finished(size_t index, SweepCaseResult result);
+  std::vector<SweepCaseResult> take() { return std::move(results_); }
+
+ private:
+  std::vector<SweepCaseResult> results_;
+  size_t done_ = 0, failed_ = 0;
+  std::function<void(size_t, size_t)> progress_;
+};
 
 /// Runs the cases `todo` on up to `jobs` processes at once; `progress(done, failed)` after each.
 /// Returns every case's result in the sweep's order (the complete ones from their records).

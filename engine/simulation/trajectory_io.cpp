@@ -265,8 +265,13 @@ void checkWritable(const Trajectory& t, const std::string& path, bool csv) {
   }
 }
 
-/// Writes `content` to a temporary file beside `path`, then renames it onto `path`.
-void writeAtomically(const std::string& path, const std::string& content) {
+bool isAngular(const ColumnPredicate& is_angular, const std::string& column) {
+  return is_angular && is_angular(column);
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   static std::atomic<unsigned> counter{0};
   const fs::path target(path);
@@ -299,12 +304,6 @@ void writeAtomically(const std::string& path, const std::string& content) {
     throw TrajectoryFileError(path, 0, "cannot move the written file into place: " + ec.message());
   }
 }
-
-bool isAngular(const ColumnPredicate& is_angular, const std::string& column) {
-  return is_angular && is_angular(column);
-}
-
-}  // namespace
 
 TrajectoryFileError::TrajectoryFileError(const std::string& path, int line, const std::string& what)
     : std::runtime_error(lineMessage(path, line, what)), path_(path), line_(line) {}
@@ -351,7 +350,7 @@ void writeSto(const Trajectory& t, const std::string& path, const ColumnPredicat
     }
     out += '\n';
   }
-  writeAtomically(path, out);
+  writeFileAtomically(path, out);
 }
 
 Trajectory readSto(const std::string& path, const ColumnPredicate& is_angular) {
@@ -471,7 +470,7 @@ void writeCsv(const Trajectory& t, const std::string& path) {
     }
     out += '\n';
   }
-  writeAtomically(path, out);
+  writeFileAtomically(path, out);
 }
 
 Trajectory readCsv(const std::string& path) {

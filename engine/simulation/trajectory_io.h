@@ -65,6 +65,11 @@ void writeCsv(const Trajectory& t, const std::string& path);
 /// blank lines are accepted. Throws TrajectoryFileError naming the file and line, as readSto.
 Trajectory readCsv(const std::string& path);
 
+/// Writes `content` to a temporary file beside `path` and renames it onto `path`, so that `path`
+/// holds the whole old file or the whole new one; the temporary is removed when a step fails.
+/// Throws TrajectoryFileError naming `path` and the step that failed.
+void writeFileAtomically(const std::string& path, const std::string& content);
+
 /// True for "q/X", "u/X" and "udot/X" where X is a revolute DOF of `model`. The predicate keeps
 /// its own copy of the names, so it outlives `model`.
 ColumnPredicate angularColumns(const models::AvatarModel& model);
