@@ -29,3 +29,9 @@ endif()
 # over ranks. Only its C API is used (from C++, without the deprecated C++ bindings).
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI REQUIRED COMPONENTS CXX)           # MPI::MPI_CXX, MPIEXEC_EXECUTABLE
+
+# Node.js and npm (Debian's nodejs; npm from the npm registry): the report page's script is built
+# from studies/report_viewer/ with three.js and esbuild at the versions its package-lock.json pins,
+# and compiled into dhsim (studies/report_viewer_assets.h).
+find_program(DHSIM_NPM npm REQUIRED)
+find_program(DHSIM_NODE node REQUIRED)

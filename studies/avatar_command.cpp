@@ -62,6 +62,7 @@ int runAvatarCommand(const AvatarCommandOptions& o, std::ostream& out, std::ostr
 
     if (o.out_dir) {
       ResultFolder folder(*o.out_dir);
+      if (o.report) folder.writeReportOnCommit(err);
       models::writeAvatarFile(*model, folder.path("avatar.yaml"));
       engine::exportPoseGlb(avatar, model->neutralPosture(), folder.path("avatar.glb"));
       folder.writeJson("summary.json", json);

@@ -8,6 +8,7 @@
 namespace dhsim::studies {
 
 struct AvatarCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::optional<std::string> sex;   ///< "male" | "female"; default male
   std::optional<int> percentile;    ///< 5 | 50 | 95; default 50
   std::optional<double> stature_m;  ///< with mass_kg, instead of a percentile

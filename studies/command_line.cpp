@@ -15,6 +15,7 @@
 #include "studies/physiology_command.h"
 #include "studies/posture_command.h"
 #include "studies/reach_command.h"
+#include "studies/report_command.h"
 #include "studies/simulate_command.h"
 #include "studies/sweep_command.h"
 #include "studies/verify_command.h"
@@ -39,6 +40,13 @@ CLI::Validator documentedRange(const std::string& name) {
       "in [" + models::numberText(range.min) + ", " + models::numberText(range.max) + "]");
 }
 
+/// --no-report on a command that writes a result folder.
+void addNoReportFlag(CLI::App* command, bool& report) {
+  command->add_flag("!--no-report", report,
+                    "do not write report.html, the result as a page for a browser (dhsim report "
+                    "DIR writes it later)");
+}
+
 }  // namespace
 
 struct CommandLine::Impl {
@@ -57,6 +65,7 @@ struct CommandLine::Impl {
   PostureCommandOptions posture;
   ReachCommandOptions reach;
   GraspCommandOptions grasp;
+  ReportCommandOptions report;
   bool ranges_markdown = false;
   CLI::App* avatar_cmd = nullptr;
   CLI::App* simulate_cmd = nullptr;
@@ -72,6 +81,7 @@ struct CommandLine::Impl {
   CLI::App* reach_cmd = nullptr;
   CLI::App* grasp_cmd = nullptr;
   CLI::App* ranges_cmd = nullptr;
+  CLI::App* report_cmd = nullptr;
 };
 
 CommandLine::Impl::Impl() {
@@ -329,6 +339,21 @@ CommandLine::Impl::Impl() {
   sweep_cmd->add_flag("--resume", sweep.resume, "run only the cases not yet complete in --out");
   sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress lines on stderr");
 
+  report_cmd = app.add_subcommand(
+      "report",
+      "Write DIR/report.html: a result or sweep folder as one page for a browser (summary, "
+      "plots, a 3D viewer of the motion with the plot that follows it; works offline)");
+  report_cmd->add_option("dir", report.dir, "result folder or sweep folder")->required();
+
+  for (const auto& [command, flag] : std::initializer_list<std::pair<CLI::App*, bool*>>{
+           {avatar_cmd, &avatar.report},     {simulate_cmd, &simulate.report},
+           {physiology_cmd, &physiology.report}, {lever_cmd, &lever.report},
+           {gait_cmd, &gait.report},         {march_cmd, &march.report},
+           {fitness_cmd, &fitness.report},   {verify_cmd, &verify.report},
+           {posture_cmd, &posture.report},   {reach_cmd, &reach.report},
+           {grasp_cmd, &grasp.report},       {sweep_cmd, &sweep.report}})
+    addNoReportFlag(command, *flag);
+
   ranges_cmd = app.add_subcommand(
       "ranges", "Print the documented range of every number dhsim reads (files and flags)");
   ranges_cmd->add_flag("--markdown", ranges_markdown,
@@ -375,6 +400,7 @@ int CommandLine::run(std::ostream& out, std::ostream& err) {
   if (*i.posture_cmd) return runPostureCommand(i.posture, out, err);
   if (*i.endurance_cmd) return runEnduranceCommand(i.endurance, out, err);
   if (*i.sweep_cmd) return runSweepCommand(i.sweep, out, err);
+  if (*i.report_cmd) return runReportCommand(i.report, out, err);
   return 2;
 }
 

@@ -396,6 +396,7 @@ int runFitnessTestCommand(const FitnessTestCommandOptions& o, std::ostream& out,
   if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim fitness-test", err))
     return code;
   ResultFolder& folder = *result_folder;
+  if (o.report) folder.writeReportOnCommit(err);
   const FitnessPerson& person = sc.person;
   nlohmann::json summary = {{"version", sc.version}, {"standard", sc.standard}};
   if (o.scenario) summary["scenario"] = sc.name;

@@ -11,6 +11,7 @@
 namespace dhsim::studies {
 
 struct FitnessTestCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::optional<std::string> sex;
   std::optional<int> percentile;
   std::optional<double> stature_m, mass_kg;

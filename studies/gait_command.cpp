@@ -75,6 +75,7 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
   std::optional<ResultFolder> result_folder;
   if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim gait", err)) return code;
   ResultFolder& folder = *result_folder;
+  if (o.report) folder.writeReportOnCommit(err);
   nlohmann::json summary;
   try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),

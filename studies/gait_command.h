@@ -9,6 +9,7 @@
 namespace dhsim::studies {
 
 struct GaitCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string scenario = "walk";  ///< file path or a built-in name (walk, loaded-walk)
   std::optional<std::string> sex;
   std::optional<int> percentile;

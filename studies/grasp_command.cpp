@@ -31,6 +31,7 @@ int runGraspCommand(const GraspCommandOptions& o, std::ostream& out, std::ostrea
       contacts.push_back({point, force});
     }
     ResultFolder folder(o.out_dir);
+    if (o.report) folder.writeReportOnCommit(err);
     const engine::PostureSolution posture =
         engine::predictPosture(avatar, scenarioProblem(*model, sc));
     if (posture.status == engine::PostureStatus::Failed) {

@@ -7,6 +7,7 @@
 namespace dhsim::studies {
 
 struct GraspCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string scenario;  ///< file or built-in name (lever-grasp)
   std::string out_dir;   ///< summary.json, posture.glb
 };

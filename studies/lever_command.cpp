@@ -93,6 +93,7 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
   std::optional<ResultFolder> result_folder;
   if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim lever", err)) return code;
   ResultFolder& folder = *result_folder;
+  if (o.report) folder.writeReportOnCommit(err);
   nlohmann::json summary;
   try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
@@ -179,6 +180,7 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
     engine::writeSto(solution.trajectory, folder.path("solution.sto"), angular, "lever solution",
                      {{"percentile", std::to_string(percentile)}});
     engine::writeSto(metabolic, folder.path("metabolic.sto"), angular, "lever metabolic rate");
+    engine::writeSto(path.hand_path, folder.path("hand_path.sto"), {}, "lever hand path");
     folder.writeJson("verification.json", verificationJson(report));
     engine::exportMotionGlb(*setup->avatar, fullMotion(*setup, solution.trajectory),
                             folder.path("motion.glb"));

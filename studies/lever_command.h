@@ -9,6 +9,7 @@
 namespace dhsim::studies {
 
 struct LeverCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::optional<int> percentile;   ///< 5, 50 or 95; overrides the scenario's
   std::string scenario = "lever";  ///< file path or the built-in name
   std::string out_dir;

@@ -23,15 +23,19 @@ LeverPathCheck checkLeverPath(const LeverSetup& setup, const LeverScenario& sc,
       throw std::invalid_argument("checkLeverPath: the solution has no column q/" + name);
   }
   LeverPathCheck check;
+  check.hand_path = engine::Trajectory(
+      {"hand/x_m", "hand/y_m", "hand/z_m", "handle/x_m", "handle/y_m", "handle/z_m"});
   for (int row = 0; row < solution.numRows(); ++row) {
     Eigen::VectorXd q = setup.seat_posture;
     for (size_t i = 0; i < dofs.size(); ++i) q[dofs[i]] = solution.value(row, columns[i]);
     avatar.setQ(state, q);
     const double t = solution.time_s()[row];
-    check.max_handle_error_m =
-        std::max(check.max_handle_error_m, (avatar.pointPosition(state, sc.handle_point) -
-                                            handleTarget_G_m(sc, setup.hip_point_G_m, t))
-                                               .norm());
+    const Eigen::Vector3d hand_G = avatar.pointPosition(state, sc.handle_point);
+    const Eigen::Vector3d handle_G = handleTarget_G_m(sc, setup.hip_point_G_m, t);
+    Eigen::VectorXd path_row(6);
+    path_row << hand_G, handle_G;
+    check.hand_path.append(t, path_row);
+    check.max_handle_error_m = std::max(check.max_handle_error_m, (hand_G - handle_G).norm());
     check.max_wheel_error_m = std::max(
         check.max_wheel_error_m, (avatar.pointPosition(state, sc.wheel_point) - wheel_G).norm());
   }

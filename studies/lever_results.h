@@ -20,10 +20,14 @@ namespace dhsim::studies {
 void applyLeverGuess(LeverSetup& setup);
 
 /// Largest distance of the handle point from the moving handle and of the wheel point from the
-/// wheel over the trajectory's rows, m, recomputed from its q/ columns on the avatar.
+/// wheel over the trajectory's rows, m, recomputed from its q/ columns on the avatar, and the path
+/// of the hand that was checked.
 struct LeverPathCheck {
   double max_handle_error_m = 0.0;
   double max_wheel_error_m = 0.0;
+  /// At the solution's times: hand/{x,y,z}_m, the handle point on the avatar, and
+  /// handle/{x,y,z}_m, the handle it holds, m in the ground frame (x forward, y left, z up).
+  engine::Trajectory hand_path;
 };
 LeverPathCheck checkLeverPath(const LeverSetup& setup, const LeverScenario& scenario,
                               const engine::Trajectory& solution);

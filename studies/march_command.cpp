@@ -28,8 +28,9 @@ namespace {
 using physiology::kAllJointGroups;
 using physiology::kNumJointGroups;
 
-/// Strides of each gait in motion.glb.
+/// Strides of each gait in motion.glb; one when the march has more than kManyStretches stretches.
 constexpr int kGlbStrides = 2;
+constexpr size_t kManyStretches = 12;
 
 bool leftModelRange(const std::string& reason) {
   return reason.find("model_range") != std::string::npos;
@@ -188,27 +189,76 @@ engine::Trajectory gaitPostures(const MarchGait& g, int strides, double t0_s, do
   return shifted;
 }
 
-void writeMotion(const MarchResult& r, ResultFolder& folder) {
-  if (r.gaits.empty()) return;
-  const MarchGait& first = r.gaits.front();
-  engine::Trajectory motion = gaitPostures(first, kGlbStrides, 0.0, 0.0);
-  if (r.gaits.size() > 1) {
-    const int tx = motion.findColumn("q/pelvis_tx");
-    const engine::Trajectory second =
-        gaitPostures(r.gaits.back(), kGlbStrides, motion.time_s().back() + 1e-3,
-                     tx >= 0 ? motion.value(motion.numRows() - 1, tx) : 0.0);
-    for (int k = 0; k < second.numRows(); ++k)
-      motion.append(second.time_s()[static_cast<size_t>(k)], second.row(k));
+/// A stretch of the march walked with one gait, as motion.glb shows it.
+struct MotionSegment {
+  int gait = -1;
+  double start_km = 0.0, end_km = 0.0;
+  double animation_start_s = 0.0, animation_end_s = 0.0;
+};
+
+/// The stretches of the march walked with one gait each, in order (rests left out).
+std::vector<MotionSegment> walkedStretches(const MarchResult& r) {
+  std::vector<MotionSegment> stretches;
+  for (size_t k = 0; k < r.samples.size(); ++k) {
+    const MarchSample& s = r.samples[k];
+    const double next_km =
+        (k + 1 < r.samples.size() ? r.samples[k + 1].distance_m : r.end_distance_m) / 1000.0;
+    if (!s.walking || s.gait < 0) continue;
+    if (!stretches.empty() && stretches.back().gait == s.gait &&
+        stretches.back().end_km == s.distance_m / 1000.0) {
+      stretches.back().end_km = std::max(stretches.back().end_km, next_km);
+      continue;
+    }
+    stretches.push_back({s.gait, s.distance_m / 1000.0, std::max(s.distance_m / 1000.0, next_km)});
   }
-  const GaitSetup setup = buildGait(first.scenario);
+  return stretches;
+}
+
+/// Writes motion.glb: every stretch of the march in order, each as strides of the gait walked
+/// there, one after the other along the ground. Returns the stretches with their animation times
+/// (summary.json's "motion": where each stretch is in the animation and on the route).
+std::vector<MotionSegment> writeMotion(const MarchResult& r, ResultFolder& folder) {
+  std::vector<MotionSegment> stretches = walkedStretches(r);
+  if (stretches.empty()) return stretches;
+  const int strides = stretches.size() > kManyStretches ? 1 : kGlbStrides;
+  engine::Trajectory motion;
+  for (MotionSegment& stretch : stretches) {
+    const bool first = motion.numRows() == 0;
+    const int tx = first ? -1 : motion.findColumn("q/pelvis_tx");
+    const double t0_s = first ? 0.0 : motion.time_s().back() + 1e-3;
+    const double x0_m = tx >= 0 ? motion.value(motion.numRows() - 1, tx) : 0.0;
+    const engine::Trajectory part =
+        gaitPostures(r.gaits[static_cast<size_t>(stretch.gait)], strides, t0_s, x0_m);
+    if (first) motion = engine::Trajectory(part.columns());
+    for (int k = 0; k < part.numRows(); ++k)
+      motion.append(part.time_s()[static_cast<size_t>(k)], part.row(k));
+    stretch.animation_start_s = t0_s;
+    stretch.animation_end_s = motion.time_s().back();
+  }
+  const GaitSetup setup = buildGait(r.gaits.front().scenario);
   engine::exportMotionGlb(*setup.avatar, motion, folder.path("motion.glb"));
+  return stretches;
+}
+
+nlohmann::json motionJson(const std::vector<MotionSegment>& stretches) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const MotionSegment& s : stretches) {
+    char gait[32];
+    std::snprintf(gait, sizeof gait, "gaits/%02d", s.gait);
+    list.push_back({{"gait", gait},
+                    {"start_km", s.start_km},
+                    {"end_km", s.end_km},
+                    {"animation_start_s", s.animation_start_s},
+                    {"animation_end_s", s.animation_end_s}});
+  }
+  return list;
 }
 
 void writeGaits(const MarchResult& r, ResultFolder& folder, const MarchCommandOptions& o,
                 std::ostream& err) {
   for (size_t i = 0; i < r.gaits.size(); ++i) {
     const MarchGait& g = r.gaits[i];
-    char name[16];
+    char name[24];
     std::snprintf(name, sizeof name, "%02zu", i);
     const std::string dir = "gaits/" + std::string(name);
     const GaitSetup setup = buildGait(g.scenario);
@@ -307,6 +357,7 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
   std::optional<ResultFolder> result_folder;
   if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim march", err)) return code;
   ResultFolder& folder = *result_folder;
+  if (o.report) folder.writeReportOnCommit(err);
   nlohmann::json summary = {{"scenario", sc.name}};
   try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
@@ -345,8 +396,9 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
     writePhysiologyPlots(physiology, folder);
     writePlots(timeline, folder);
     writeGaits(result, folder, o, err);
-    writeMotion(result, folder);
+    const std::vector<MotionSegment> stretches = writeMotion(result, folder);
     summary = summarize(sc, result);
+    summary["motion"] = motionJson(stretches);
     folder.writeJson("timing.json", {{"wall_s", wall_s}, {"gait_solve_s", result.gait_solve_s}});
     folder.writeJson("summary.json", summary);
     folder.commit();

@@ -9,6 +9,7 @@
 namespace dhsim::studies {
 
 struct MarchCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string scenario = "hot-march";  ///< file path or a built-in name (hot-march, road-march)
   std::optional<std::string> sex;
   std::optional<int> percentile;

@@ -33,10 +33,6 @@ bool hasPrefix(const std::string& text, const char* prefix) {
   return text.rfind(prefix, 0) == 0;
 }
 
-bool contains(const std::string& text, const char* part) {
-  return text.find(part) != std::string::npos;
-}
-
 /// Angle and rate columns of rotational DOFs (degrees in a .sto with inDegrees=yes): q/, u/ and
 /// udot/ columns except those of translations (a DOF name ending in _tx, _ty or _tz).
 bool isAngularColumn(const std::string& column) {
@@ -270,6 +266,7 @@ int runPhysiologyCommand(const PhysiologyCommandOptions& o, std::ostream& out, s
           << "\n";
     }
     ResultFolder folder(o.out_dir);
+    if (o.report) folder.writeReportOnCommit(err);
     try {
       physiology::SimulationOptions options;
       if (scenario.solver) options.cvode = *scenario.solver;

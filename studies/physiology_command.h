@@ -7,6 +7,7 @@
 namespace dhsim::studies {
 
 struct PhysiologyCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string scenario;  ///< scenario YAML file (physiology/scenario_reader.h) or "hot-march"
   std::string out_dir;   ///< physiology.sto, *.png, summary.json
   bool quiet = false;    ///< no progress lines on stderr

@@ -148,6 +148,7 @@ int runPostureCommand(const PostureCommandOptions& o, std::ostream& out, std::os
     const engine::PostureProblem problem = scenarioProblem(*model, sc);
     std::optional<ResultFolder> folder;
     if (o.out_dir) folder.emplace(*o.out_dir);
+    if (folder && o.report) folder->writeReportOnCommit(err);
     const engine::PostureSolution solution = engine::predictPosture(avatar, problem);
 
     nlohmann::json j = postureJson(avatar, solution);

@@ -14,6 +14,7 @@
 namespace dhsim::studies {
 
 struct PostureCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::optional<std::string> scenario;  ///< file or built-in name (cab)
   std::optional<std::string> out_dir;   ///< writes summary.json, posture.glb
   std::optional<std::string> sex;       ///< quick use: male | female (default male)

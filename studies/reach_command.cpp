@@ -35,6 +35,7 @@ int runReachCommand(const ReachCommandOptions& o, std::ostream& out, std::ostrea
     grid.measures = sc.reach->measures;
     grid.threads = sc.reach->threads;
     ResultFolder folder(o.out_dir);
+    if (o.report) folder.writeReportOnCommit(err);
     int last_pct = -1;
     const ZoneResult z = differentiateZone(model, base, grid, [&](int done, int total) {
       const int pct = 100 * done / total;

@@ -7,6 +7,7 @@
 namespace dhsim::studies {
 
 struct ReachCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string scenario;  ///< file or built-in name (cab-reach)
   std::string out_dir;   ///< points.csv, zone.vti, <measure>_z<k>.png, summary.json
   bool quiet = false;    ///< no progress lines

@@ -12,6 +12,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "studies/result_report.h"
+
 namespace dhsim::studies {
 namespace fs = std::filesystem;
 namespace {
@@ -130,6 +132,15 @@ void ResultFolder::writeJson(const std::string& name, const nlohmann::json& json
 
 void ResultFolder::commit() {
   if (committed_) return;
+  if (report_warnings_) {
+    fs::path name(dir_);
+    if (name.filename().empty()) name = name.parent_path();
+    try {
+      writeResultReport(partial_, name.filename().string());
+    } catch (const std::exception& e) {
+      *report_warnings_ << "dhsim: warning: report.html not written: " << e.what() << "\n";
+    }
+  }
   std::error_code ec;
   const bool exists = fs::exists(dir_, ec);
   if (exists && mode_ == Mode::Replace && !isResultFolder(dir_)) {

@@ -41,6 +41,10 @@ class ResultFolder {
   /// name, an empty one, or one with a "." or ".." part.
   std::string path(const std::string& name);
   void writeJson(const std::string& name, const nlohmann::json& json);
+  /// Has commit() first write report.html into the result (studies/result_report.h), so that
+  /// the page comes with the files it shows. A page that cannot be written is a warning on
+  /// `warnings`, never a lost result.
+  void writeReportOnCommit(std::ostream& warnings) { report_warnings_ = &warnings; }
   /// Moves the partial folder into place (see the file comment). Throws std::runtime_error if the
   /// file system refuses; the previous result is then untouched.
   void commit();
@@ -57,6 +61,7 @@ class ResultFolder {
   std::string partial_;
   Mode mode_;
   bool committed_ = false;
+  std::ostream* report_warnings_ = nullptr;  ///< set: write report.html on commit
 };
 
 /// Opens `folder` as the result folder `dir` of a command run (`command` as its messages name it,

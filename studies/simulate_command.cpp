@@ -69,6 +69,7 @@ int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::
     avatar.setExternalLoads(loads);
 
     ResultFolder folder(o.out_dir);
+    if (o.report) folder.writeReportOnCommit(err);
     nlohmann::json j;
     j["scenario"] = sc.name;
     j["source"] = sc.source;

@@ -7,6 +7,7 @@
 namespace dhsim::studies {
 
 struct SimulateCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string scenario;  ///< file path or built-in name (stand, drop)
   std::string out_dir;   ///< writes states.sto, forces.sto, motion.glb, summary.json
   bool quiet = false;    ///< no progress lines

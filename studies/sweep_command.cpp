@@ -8,6 +8,7 @@
 #include <functional>
 #include <thread>
 
+#include "studies/result_report.h"
 #include "studies/simulation_scenario.h"
 #include "studies/sweep_mpi.h"
 #include "studies/sweep_plots.h"
@@ -45,6 +46,7 @@ int readSweep(const SweepCommandOptions& options, SweepFile& sweep, SweepLayout&
                               : options.sweep_file);
     layout.dir = options.out_dir;
     layout.executable = std::filesystem::read_symlink("/proc/self/exe").string();
+    layout.case_reports = options.report;
   });
 }
 
@@ -80,12 +82,14 @@ std::function<void(size_t, size_t)> progressLines(const SweepCommandOptions& opt
   };
 }
 
-int writeTable(const SweepFile& sweep, const SweepLayout& layout,
-               const std::vector<SweepCaseResult>& results, std::ostream& out, std::ostream& err) {
+int writeTable(const SweepCommandOptions& options, const SweepFile& sweep,
+               const SweepLayout& layout, const std::vector<SweepCaseResult>& results,
+               std::ostream& out, std::ostream& err) {
   std::vector<std::string> plots, skipped;
   try {
     plots = writeSweepPlots(sweep, results, layout.dir, skipped);
     writeSweepTable(sweep, results, layout.dir, plots, skipped);
+    if (options.report) writeResultReport(layout.dir);
   } catch (const std::exception& e) {
     err << "dhsim sweep: " << e.what() << "\n";
     return 1;
@@ -133,7 +137,7 @@ int runOnMpi(const SweepCommandOptions& options, std::ostream& out, std::ostream
     err << "dhsim sweep: rank " << mpi.rank() << ": " << e.what() << "\n";
     return 1;
   }
-  return mpi.rank() == 0 ? writeTable(sweep, layout, results, out, err) : 0;
+  return mpi.rank() == 0 ? writeTable(options, sweep, layout, results, out, err) : 0;
 }
 
 }  // namespace
@@ -161,7 +165,7 @@ int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::
     err << "dhsim sweep: " << e.what() << "\n";
     return 1;
   }
-  return writeTable(sweep, layout, results, out, err);
+  return writeTable(options, sweep, layout, results, out, err);
 }
 
 }  // namespace dhsim::studies

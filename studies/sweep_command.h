@@ -9,6 +9,7 @@
 namespace dhsim::studies {
 
 struct SweepCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string sweep_file;   ///< the sweep file
   std::string out_dir;      ///< the sweep folder
   std::optional<int> jobs;  ///< cases run at once (default: the machine's cores)

@@ -155,6 +155,7 @@ long startSweepCase(const SweepFile& sweep, size_t index, const SweepLayout& lay
   std::vector<std::string> args = {layout.executable, sweep.study, "--scenario",
                                    scenario,          "--out",     out};
   if (sweep.study_spec->has_quiet) args.push_back("--quiet");
+  if (!layout.case_reports) args.push_back("--no-report");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -79,6 +79,7 @@ int runVerifyCommand(const VerifyCommandOptions& o, std::ostream& out, std::ostr
     j["solution_max_wheel_error_mm"] = 1000.0 * path.max_wheel_error_m;
 
     ResultFolder folder(dir.string(), ResultFolder::Mode::Update);
+    if (o.report) folder.writeReportOnCommit(err);
     folder.writeJson(o.open_loop ? "verification_open_loop.json" : "verification.json", j);
     folder.commit();
     out << j.dump(2) << "\n";

@@ -9,6 +9,7 @@
 namespace dhsim::studies {
 
 struct VerifyCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string solution_dir;  ///< holds scenario.yaml, summary.json and solution.sto
   bool open_loop = false;    ///< feedback gains zero: how long the replay stays within 5 deg
 };
