@@ -345,13 +345,19 @@ CommandLine::Impl::Impl() {
       "plots, a 3D viewer of the motion with the plot that follows it; works offline)");
   report_cmd->add_option("dir", report.dir, "result folder or sweep folder")->required();
 
-  for (const auto& [command, flag] : std::initializer_list<std::pair<CLI::App*, bool*>>{
-           {avatar_cmd, &avatar.report},     {simulate_cmd, &simulate.report},
-           {physiology_cmd, &physiology.report}, {lever_cmd, &lever.report},
-           {gait_cmd, &gait.report},         {march_cmd, &march.report},
-           {fitness_cmd, &fitness.report},   {verify_cmd, &verify.report},
-           {posture_cmd, &posture.report},   {reach_cmd, &reach.report},
-           {grasp_cmd, &grasp.report},       {sweep_cmd, &sweep.report}})
+  for (const auto& [command, flag] :
+       std::initializer_list<std::pair<CLI::App*, bool*>>{{avatar_cmd, &avatar.report},
+                                                          {simulate_cmd, &simulate.report},
+                                                          {physiology_cmd, &physiology.report},
+                                                          {lever_cmd, &lever.report},
+                                                          {gait_cmd, &gait.report},
+                                                          {march_cmd, &march.report},
+                                                          {fitness_cmd, &fitness.report},
+                                                          {verify_cmd, &verify.report},
+                                                          {posture_cmd, &posture.report},
+                                                          {reach_cmd, &reach.report},
+                                                          {grasp_cmd, &grasp.report},
+                                                          {sweep_cmd, &sweep.report}})
     addNoReportFlag(command, *flag);
 
   ranges_cmd = app.add_subcommand(

@@ -13,12 +13,23 @@ std::string htmlEscape(const std::string& text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -61,7 +72,9 @@ std::string inlineSafe(const std::string& text) {
   return out;
 }
 
-std::string jsonForScript(const nlohmann::json& json) { return inlineSafe(json.dump()); }
+std::string jsonForScript(const nlohmann::json& json) {
+  return inlineSafe(json.dump());
+}
 
 std::string numberForReading(double value) {
   if (!std::isfinite(value)) return std::isnan(value) ? "NaN" : (value > 0 ? "inf" : "-inf");

@@ -45,9 +45,7 @@ std::vector<CursorPanel> nonEmpty(std::vector<CursorPanel> panels) {
 nlohmann::json clockMap(const engine::Trajectory& t, bool periodic) {
   const double t0 = t.time_s().front();
   const double span = t.duration_s();
-  return {{"period_s", periodic ? span : 0.0},
-          {"anim_s", {0.0, span}},
-          {"x", {t0, t0 + span}}};
+  return {{"period_s", periodic ? span : 0.0}, {"anim_s", {0.0, span}}, {"x", {t0, t0 + span}}};
 }
 
 bool gaitPlot(const fs::path& folder, ReportMotion& m) {
@@ -93,7 +91,8 @@ nlohmann::json readJsonOr(const fs::path& file, nlohmann::json fallback) {
 bool marchPlot(const fs::path& folder, ReportMotion& m) {
   const fs::path file = folder / "march.sto";
   if (!fs::is_regular_file(file)) return false;
-  const nlohmann::json stretches = readJsonOr(folder / "summary.json", {}).value("motion", nlohmann::json());
+  const nlohmann::json stretches =
+      readJsonOr(folder / "summary.json", {}).value("motion", nlohmann::json());
   const engine::Trajectory march = engine::readSto(file.string(), {});
   const std::vector<double> distance_m = column(march, "distance_m");
   if (march.numRows() < 2 || distance_m.empty() || !stretches.is_array() || stretches.empty())
@@ -127,7 +126,8 @@ bool simulationPlot(const fs::path& folder, ReportMotion& m) {
   std::vector<std::string> vertical;
   for (const std::string& c : forces.columns())
     if (c.size() > 10 && c.compare(c.size() - 10, 10, "/force_z_N") == 0) vertical.push_back(c);
-  const std::vector<CursorPanel> panels = nonEmpty({panelOf(forces, "vertical force (N)", vertical)});
+  const std::vector<CursorPanel> panels =
+      nonEmpty({panelOf(forces, "vertical force (N)", vertical)});
   if (panels.empty()) return false;
   m.plot = cursorPlotSpec("Contact forces (forces.sto)", "time (s)", forces.time_s(), panels);
   m.map = clockMap(forces, false);
@@ -141,8 +141,10 @@ std::string relativePath(const fs::path& file, const fs::path& root) {
 }  // namespace
 
 nlohmann::json cursorPlotSpec(const std::string& title, const std::string& x_label,
-                              const std::vector<double>& x, const std::vector<CursorPanel>& panels) {
-  const size_t stride = x.size() > kMaxPlotPoints ? (x.size() + kMaxPlotPoints - 1) / kMaxPlotPoints : 1;
+                              const std::vector<double>& x,
+                              const std::vector<CursorPanel>& panels) {
+  const size_t stride =
+      x.size() > kMaxPlotPoints ? (x.size() + kMaxPlotPoints - 1) / kMaxPlotPoints : 1;
   std::vector<size_t> kept;
   for (size_t i = 0; i < x.size(); i += stride) kept.push_back(i);
   if (!x.empty() && kept.back() != x.size() - 1) kept.push_back(x.size() - 1);
@@ -167,7 +169,8 @@ std::vector<ReportMotion> findReportMotions(const std::string& dir) {
   std::vector<fs::path> folders{root};
   std::vector<fs::path> subfolders;
   for (const fs::directory_entry& e : fs::directory_iterator(root))
-    if (e.is_directory() && e.path().filename().string().front() != '.') subfolders.push_back(e.path());
+    if (e.is_directory() && e.path().filename().string().front() != '.')
+      subfolders.push_back(e.path());
   std::sort(subfolders.begin(), subfolders.end());
   folders.insert(folders.end(), subfolders.begin(), subfolders.end());
 
@@ -178,14 +181,15 @@ std::vector<ReportMotion> findReportMotions(const std::string& dir) {
     ReportMotion m;
     m.glb_file = relativePath(glb, root);
     m.title = folder == root ? "The motion" : "The motion of " + relativePath(folder, root);
-    gaitPlot(folder, m) || leverPlot(folder, m) || marchPlot(folder, m) || simulationPlot(folder, m);
+    gaitPlot(folder, m) || leverPlot(folder, m) || marchPlot(folder, m) ||
+        simulationPlot(folder, m);
     motions.push_back(std::move(m));
   }
   if (motions.empty()) {
     for (const char* pose : {"posture.glb", "avatar.glb"}) {
       if (!fs::is_regular_file(root / pose)) continue;
-      motions.push_back({pose, std::string("The ") + (pose[0] == 'p' ? "posture" : "avatar"),
-                         nullptr, nullptr});
+      motions.push_back(
+          {pose, std::string("The ") + (pose[0] == 'p' ? "posture" : "avatar"), nullptr, nullptr});
       break;
     }
   }

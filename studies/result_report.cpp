@@ -36,7 +36,9 @@ bool isSweepFolder(const fs::path& dir) {
   return fs::is_regular_file(dir / ".dhsim-sweep") && fs::is_regular_file(dir / "sweep.json");
 }
 
-bool hidden(const fs::path& p) { return p.filename().string().front() == '.'; }
+bool hidden(const fs::path& p) {
+  return p.filename().string().front() == '.';
+}
 
 /// Every regular file under `root` (relative, '/'-separated, sorted: the folder's own first),
 /// leaving out hidden entries and, for a sweep, its internal folders.
@@ -45,8 +47,8 @@ std::vector<std::string> filesOf(const fs::path& root, bool sweep) {
   for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator();
        ++it) {
     const fs::path rel = fs::relative(it->path(), root);
-    if (hidden(it->path()) || (sweep && it.depth() == 0 && it->is_directory() &&
-                               kSweepInternals.count(rel.string()))) {
+    if (hidden(it->path()) ||
+        (sweep && it.depth() == 0 && it->is_directory() && kSweepInternals.count(rel.string()))) {
       if (it->is_directory()) it.disable_recursion_pending();
       continue;
     }
@@ -63,7 +65,9 @@ bool hasExtension(const std::string& file, const std::string& ext) {
   return file.size() > ext.size() && file.compare(file.size() - ext.size(), ext.size(), ext) == 0;
 }
 
-std::string stem(const std::string& file) { return file.substr(0, file.rfind('.')); }
+std::string stem(const std::string& file) {
+  return file.substr(0, file.rfind('.'));
+}
 
 /// The plots among `files`: every .svg, and every .png without an .svg of the same name.
 std::vector<std::string> plotsOf(const std::vector<std::string>& files) {
@@ -94,9 +98,9 @@ std::string figuresHtml(const fs::path& root, const std::vector<std::string>& pl
     }
     const std::string mime = hasExtension(plot, ".svg") ? "image/svg+xml" : "image/png";
     html += "<figure data-file=\"" + htmlEscape(plot) + "\"><img alt=\"" + htmlEscape(plot) +
-            "\" src=\"data:" + mime + ";base64," + base64Encode(readFileBytes((root / plot).string())) +
-            "\"><figcaption><a href=\"" + htmlEscape(plot) + "\">" + htmlEscape(plot) +
-            "</a></figcaption></figure>\n";
+            "\" src=\"data:" + mime + ";base64," +
+            base64Encode(readFileBytes((root / plot).string())) + "\"><figcaption><a href=\"" +
+            htmlEscape(plot) + "\">" + htmlEscape(plot) + "</a></figcaption></figure>\n";
   }
   if (!plots.empty()) html += "</div>\n";
   return html;
@@ -128,13 +132,13 @@ MotionsHtml motionsHtml(const fs::path& root) {
   for (size_t i = 0; i < motions.size(); ++i) {
     const ReportMotion& m = motions[i];
     const std::string section = "motion-" + std::to_string(i), glb = "glb-" + std::to_string(i);
-    out.sections += "<section class=\"motion\" id=\"" + section + "\" data-file=\"" +
-                    htmlEscape(m.glb_file) + "\"><h2>" + htmlEscape(m.title) + " <span class=\"unit\">(" +
-                    htmlEscape(m.glb_file) + ")</span></h2>\n<div class=\"motion-body\">" +
-                    "<div class=\"motion-viewer\"></div>" +
-                    (m.plot.is_null() ? "" : "<div class=\"motion-plot\"></div>") + "</div>\n" +
-                    "<noscript><p class=\"problem\">The 3D view needs JavaScript.</p></noscript>\n"
-                    "</section>\n";
+    out.sections +=
+        "<section class=\"motion\" id=\"" + section + "\" data-file=\"" + htmlEscape(m.glb_file) +
+        "\"><h2>" + htmlEscape(m.title) + " <span class=\"unit\">(" + htmlEscape(m.glb_file) +
+        ")</span></h2>\n<div class=\"motion-body\">" + "<div class=\"motion-viewer\"></div>" +
+        (m.plot.is_null() ? "" : "<div class=\"motion-plot\"></div>") + "</div>\n" +
+        "<noscript><p class=\"problem\">The 3D view needs JavaScript.</p></noscript>\n"
+        "</section>\n";
     out.scripts += "<script type=\"application/octet-stream\" id=\"" + glb + "\">" +
                    base64Encode(readFileBytes((root / m.glb_file).string())) + "</script>\n";
     out.data.push_back({{"section", section}, {"glb", glb}, {"plot", m.plot}, {"map", m.map}});
@@ -153,8 +157,9 @@ std::string resultHeader(const std::string& name, const nlohmann::json& summary)
   std::string html = "<h1>" + htmlEscape(name) + "</h1>\n<p class=\"meta\">";
   if (summary.contains("scenario") && summary["scenario"].is_string())
     html += "scenario " + htmlEscape(summary["scenario"].get<std::string>()) + " &middot; ";
-  const std::string status =
-      summary.contains("status") && summary["status"].is_string() ? summary["status"].get<std::string>() : "";
+  const std::string status = summary.contains("status") && summary["status"].is_string()
+                                 ? summary["status"].get<std::string>()
+                                 : "";
   if (!status.empty())
     html += "<span class=\"status " + statusClass(status) + "\">" + htmlEscape(status) + "</span>";
   html += "</p>\n";
@@ -183,16 +188,19 @@ std::string sweepTableHtml(const fs::path& root, const nlohmann::json& sweep) {
   for (const nlohmann::json& r : rows) {
     const nlohmann::json case_values = r.value("values", nlohmann::json::object());
     for (auto it = case_values.begin(); it != case_values.end(); ++it)
-      if (std::find(values.begin(), values.end(), it.key()) == values.end()) values.push_back(it.key());
+      if (std::find(values.begin(), values.end(), it.key()) == values.end())
+        values.push_back(it.key());
   }
   std::sort(values.begin(), values.end());
 
   const auto header = [](const std::string& name) {
     const std::string unit = unitOfName(name);
     return "<th>" + htmlEscape(name) +
-           (unit.empty() ? "" : " <span class=\"unit\">(" + htmlEscape(unit) + ")</span>") + "</th>";
+           (unit.empty() ? "" : " <span class=\"unit\">(" + htmlEscape(unit) + ")</span>") +
+           "</th>";
   };
-  std::string html = "<div class=\"table-box\"><table class=\"sortable sweep\"><thead><tr><th>case</th>";
+  std::string html =
+      "<div class=\"table-box\"><table class=\"sortable sweep\"><thead><tr><th>case</th>";
   for (const std::string& a : axes) html += header(a);
   html += "<th>status</th>";
   for (const std::string& v : values) html += header(v);
@@ -201,8 +209,9 @@ std::string sweepTableHtml(const fs::path& root, const nlohmann::json& sweep) {
     const std::string id = r.value("id", "");
     const bool has_report = !id.empty() && fs::is_regular_file(root / "cases" / id / "report.html");
     html += "<tr><td>" +
-            (has_report ? "<a href=\"cases/" + htmlEscape(id) + "/report.html\">" + htmlEscape(id) + "</a>"
-                        : htmlEscape(id)) +
+            (has_report
+                 ? "<a href=\"cases/" + htmlEscape(id) + "/report.html\">" + htmlEscape(id) + "</a>"
+                 : htmlEscape(id)) +
             "</td>";
     const nlohmann::json case_axes = r.value("axes", nlohmann::json::object());
     for (const std::string& a : axes) html += sweepCell(case_axes.value(a, nlohmann::json()));
@@ -210,8 +219,8 @@ std::string sweepTableHtml(const fs::path& root, const nlohmann::json& sweep) {
     html += "<td class=\"status " + statusClass(status) + "\">" + htmlEscape(status) + "</td>";
     const nlohmann::json case_values = r.value("values", nlohmann::json::object());
     for (const std::string& v : values) html += sweepCell(case_values.value(v, nlohmann::json()));
-    html += sweepCell(r.value("wall_s", nlohmann::json())) + sweepCell(r.value("reason", nlohmann::json())) +
-            "</tr>\n";
+    html += sweepCell(r.value("wall_s", nlohmann::json())) +
+            sweepCell(r.value("reason", nlohmann::json())) + "</tr>\n";
   }
   return html + "</tbody></table></div>\n";
 }
@@ -234,8 +243,10 @@ std::string resultPage(const fs::path& root, const std::string& name) {
   body += motions.sections;
   body += "<section id=\"summary\"><h2>Summary <span class=\"unit\">(summary.json)</span></h2>\n" +
           summaryTablesHtml(summary) + "</section>\n";
-  if (!plots.empty()) body += "<section id=\"plots\"><h2>Plots</h2>\n" + figuresHtml(root, plots) + "</section>\n";
-  body += "<section id=\"files\"><h2>Files</h2>\n" + fileListHtml(root, files) + "</section>\n</main>\n";
+  if (!plots.empty())
+    body += "<section id=\"plots\"><h2>Plots</h2>\n" + figuresHtml(root, plots) + "</section>\n";
+  body += "<section id=\"files\"><h2>Files</h2>\n" + fileListHtml(root, files) +
+          "</section>\n</main>\n";
   const std::string tail = "<script type=\"application/json\" id=\"dhsim-report-data\">" +
                            jsonForScript({{"motions", motions.data}}) + "</script>\n" +
                            motions.scripts;
@@ -250,10 +261,14 @@ std::string sweepPage(const fs::path& root, const std::string& folder_name) {
   std::string body = "<header>\n<h1>" + htmlEscape(name) + "</h1>\n<p class=\"meta\">sweep of " +
                      std::to_string(sweep.value("cases", 0)) + " cases &middot; " +
                      std::to_string(sweep.value("failed", 0)) + " failed</p>\n</header>\n<main>\n";
-  body += "<section id=\"cases\"><h2>Cases <span class=\"unit\">(sweep.json; click a column to sort)"
-          "</span></h2>\n" + sweepTableHtml(root, sweep) + "</section>\n";
-  if (!plots.empty()) body += "<section id=\"plots\"><h2>Plots</h2>\n" + figuresHtml(root, plots) + "</section>\n";
-  body += "<section id=\"files\"><h2>Files</h2>\n" + fileListHtml(root, files) + "</section>\n</main>\n";
+  body +=
+      "<section id=\"cases\"><h2>Cases <span class=\"unit\">(sweep.json; click a column to sort)"
+      "</span></h2>\n" +
+      sweepTableHtml(root, sweep) + "</section>\n";
+  if (!plots.empty())
+    body += "<section id=\"plots\"><h2>Plots</h2>\n" + figuresHtml(root, plots) + "</section>\n";
+  body += "<section id=\"files\"><h2>Files</h2>\n" + fileListHtml(root, files) +
+          "</section>\n</main>\n";
   const std::string tail = "<script type=\"application/json\" id=\"dhsim-report-data\">" +
                            jsonForScript({{"motions", nlohmann::json::array()}}) + "</script>\n";
   return page("dhsim sweep report: " + name, body, tail);
@@ -268,7 +283,8 @@ std::string resultReportHtml(const std::string& dir, const std::string& name) {
   const std::string title = name.empty() ? folder.filename().string() : name;
   if (isSweepFolder(folder)) return sweepPage(folder, title);
   if (!fs::is_regular_file(folder / "summary.json"))
-    throw std::invalid_argument(dir + " is not a dhsim result folder (it has no summary.json) "
+    throw std::invalid_argument(dir +
+                                " is not a dhsim result folder (it has no summary.json) "
                                 "nor a sweep folder (no .dhsim-sweep and sweep.json)");
   return resultPage(folder, title);
 }

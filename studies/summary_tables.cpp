@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -56,15 +55,15 @@ bool isArrayOfObjects(const nlohmann::json& v) {
 }
 
 /// A value shown in one cell: a scalar, or an array of scalars.
-bool isTableCell(const nlohmann::json& v) { return !v.is_object() && !isArrayOfObjects(v); }
+bool isTableCell(const nlohmann::json& v) {
+  return !v.is_object() && !isArrayOfObjects(v);
+}
 
 std::string cellHtml(const nlohmann::json& v) {
   if (v.is_number()) {
     const double x = v.get<double>();
-    std::ostringstream key;
-    key.precision(17);
-    key << x;
-    return "<td class=\"number\" data-sort=\"" + key.str() + "\">" + numberForReading(x) + "</td>";
+    return "<td class=\"number\" data-sort=\"" + nlohmann::json(x).dump() + "\">" +
+           numberForReading(x) + "</td>";
   }
   if (v.is_string()) return "<td>" + htmlEscape(v.get<std::string>()) + "</td>";
   if (v.is_null()) return "<td></td>";
@@ -119,7 +118,8 @@ std::string nameValueTable(const std::vector<std::pair<std::string, nlohmann::js
 
 std::string headerWithUnit(const std::string& name) {
   const std::string unit = unitOfName(lastPart(name));
-  return htmlEscape(name) + (unit.empty() ? "" : " <span class=\"unit\">(" + htmlEscape(unit) + ")</span>");
+  return htmlEscape(name) +
+         (unit.empty() ? "" : " <span class=\"unit\">(" + htmlEscape(unit) + ")</span>");
 }
 
 std::string elementsTable(const nlohmann::json& elements) {

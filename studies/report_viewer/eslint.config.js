@@ -13,6 +13,11 @@ export default [
     languageOptions: { ecmaVersion: 2022, sourceType: 'module', globals: globals.node },
   },
   {
+    // Functions of these files run in the page (page.evaluate) as well as in Node.js.
+    files: ['test/browser/**/*.js'],
+    languageOptions: { globals: { ...globals.node, ...globals.browser } },
+  },
+  {
     rules: {
       eqeqeq: 'error',
       'no-var': 'error',

@@ -115,9 +115,10 @@ TEST(LeverCommand, CoarseLeverIsSolvedAndWritesEveryFile) {
   ASSERT_EQ(c.run.exit_code, 0) << c.run.output;
   EXPECT_NE(c.run.output.find("lever: iteration"), std::string::npos) << "no progress lines";
   EXPECT_NE(c.run.output.find("infeasibility"), std::string::npos);
-  for (const char* file : {"solution.sto", "metabolic.sto", "verification.json", "motion.glb",
-                           "summary.json", "scenario.yaml", "torso_angles.png", "torso_torques.png",
-                           "right_arm_angles.png", "right_arm_torques.png"}) {
+  for (const char* file :
+       {"solution.sto", "metabolic.sto", "hand_path.sto", "verification.json", "motion.glb",
+        "report.html", "summary.json", "scenario.yaml", "torso_angles.png", "torso_torques.png",
+        "right_arm_angles.png", "right_arm_torques.png"}) {
     EXPECT_TRUE(std::filesystem::exists(c.dir / file)) << file;
   }
   const nlohmann::json s = readJson(c.dir / "summary.json");
@@ -162,6 +163,11 @@ TEST(LeverCommand, HandsFollowTheHandleAndHoldTheWheel) {
                                                              dhsim::engine::angularColumns(model));
   ASSERT_GE(t.numRows(), 13);  // 6 intervals, Hermite-Simpson: 13 points
   EXPECT_NEAR(t.time_s().back(), 2.0, 1e-12);
+  // hand_path.sto: the hand on the avatar and the handle it holds, row for row with the solution.
+  const dhsim::engine::Trajectory path =
+      dhsim::engine::readSto((c.dir / "hand_path.sto").string(), {});
+  ASSERT_EQ(path.numRows(), t.numRows());
+  double worst_path_hand = 0.0, worst_path_handle = 0.0;
   double worst_handle = 0.0, worst_wheel = 0.0, lowest_handle = 1e9, highest_handle = -1e9;
   for (int row = 0; row < t.numRows(); ++row) {
     Eigen::VectorXd qr = q;
@@ -173,6 +179,18 @@ TEST(LeverCommand, HandsFollowTheHandleAndHoldTheWheel) {
     const double f = s * s * s * (10 - 15 * s + 6 * s * s);
     const Eigen::Vector3d grip_r = pointAt(model, qr, "grip_r");
     worst_handle = std::max(worst_handle, (grip_r - (start + f * (end - start))).norm());
+    ASSERT_EQ(path.time_s()[row], t.time_s()[row]);
+    const auto column = [&](const std::string& name) {
+      const int k = path.findColumn(name);
+      EXPECT_GE(k, 0) << name;
+      return k < 0 ? 0.0 : path.value(row, k);
+    };
+    const Eigen::Vector3d path_hand(column("hand/x_m"), column("hand/y_m"), column("hand/z_m"));
+    const Eigen::Vector3d path_handle(column("handle/x_m"), column("handle/y_m"),
+                                      column("handle/z_m"));
+    worst_path_hand = std::max(worst_path_hand, (path_hand - grip_r).norm());
+    worst_path_handle =
+        std::max(worst_path_handle, (path_handle - (start + f * (end - start))).norm());
     worst_wheel = std::max(worst_wheel, (pointAt(model, qr, "grip_l") - wheel).norm());
     lowest_handle = std::min(lowest_handle, grip_r.z() - hip.z());
     highest_handle = std::max(highest_handle, grip_r.z() - hip.z());
@@ -183,6 +201,8 @@ TEST(LeverCommand, HandsFollowTheHandleAndHoldTheWheel) {
   // per axis.
   EXPECT_LE(worst_handle, std::sqrt(3.0) * 1e-4);
   EXPECT_LE(worst_wheel, std::sqrt(3.0) * 1e-4);
+  EXPECT_LT(worst_path_hand, 1e-9);
+  EXPECT_LT(worst_path_handle, 1e-9);
   // The hand travels the whole 40 cm of the lever.
   EXPECT_NEAR(highest_handle, 0.60, 2e-4);
   EXPECT_NEAR(lowest_handle, 0.20, 2e-4);

@@ -83,23 +83,44 @@ export class MotionViewer {
     requestAnimationFrame(tick);
   }
 
-  /** Points the camera at the space the whole motion sweeps, seen from the person's right. */
+  /**
+   * Lays a floor under the whole path of the motion and points the camera at the person from
+   * their right, at a distance that shows the whole body; the camera then follows the person
+   * (keeping whatever view the user orbits to).
+   */
   frame(root) {
-    const box = new Box3();
+    this.root = root;
+    const path = new Box3();
+    let body = 0;
     const samples = this.mixer ? FRAMING_SAMPLES : 1;
     for (let i = 0; i < samples; ++i) {
       if (this.mixer) this.mixer.setTime((this.duration_s * i) / samples);
-      root.updateMatrixWorld(true);
-      box.expandByObject(root);
+      const box = new Box3().setFromObject(root);
+      path.union(box);
+      body = Math.max(body, box.getSize(new Vector3()).length());
     }
-    const centre = box.getCenter(new Vector3());
-    const size = box.getSize(new Vector3()).length();
-    const grid = new GridHelper(Math.max(4, Math.ceil(size * 2)), Math.max(8, Math.ceil(size * 4)), 0x9aa3ad, 0xc9d0d6);
-    grid.position.set(centre.x, 0, centre.z);
+    const middle = path.getCenter(new Vector3());
+    const floor = Math.ceil(Math.max(4, 1.5 * path.getSize(new Vector3()).length()));
+    const grid = new GridHelper(floor, 2 * floor, 0x9aa3ad, 0xc9d0d6);
+    grid.position.set(middle.x, 0, middle.z);
     this.scene.add(grid);
+    if (this.mixer) this.mixer.setTime(0);
+    const centre = this.bodyCentre();
     this.controls.target.copy(centre);
-    this.camera.position.set(centre.x + 0.25 * size, centre.y + 0.2 * size, centre.z + 0.85 * size);
+    this.camera.position.set(centre.x + 0.9 * body, centre.y + 0.4 * body, centre.z + 2.2 * body);
     this.camera.lookAt(centre);
+  }
+
+  bodyCentre() {
+    return new Box3().setFromObject(this.root).getCenter(new Vector3());
+  }
+
+  /** Moves the camera and its target with the person. */
+  follow() {
+    const centre = this.bodyCentre();
+    const shift = centre.clone().sub(this.controls.target);
+    this.controls.target.copy(centre);
+    this.camera.position.add(shift);
   }
 
   buildControls(container) {
@@ -136,7 +157,10 @@ export class MotionViewer {
   setTime(t_s) {
     const d = this.duration_s;
     this.time_s = d > 0 ? ((t_s % d) + d) % d : 0;
-    if (this.mixer) this.mixer.setTime(this.time_s);
+    if (this.mixer) {
+      this.mixer.setTime(this.time_s);
+      this.follow();
+    }
     if (this.scrubber && document.activeElement !== this.scrubber) this.scrubber.value = String(this.time_s);
     if (this.clock) this.clock.textContent = `${this.time_s.toFixed(2)} / ${d.toFixed(2)} s`;
     this.onTime(this.time_s);
