@@ -17,10 +17,10 @@ struct LeverCommandOptions {
   bool quiet = false;            ///< no progress lines
 };
 
-/// Runs the command: writes solution.sto, metabolic.sto, verification.json, motion.glb, the PNG
-/// plots, scenario.yaml (the scenario as read) and summary.json. Returns the exit code: 0 solved,
-/// 1 not solved (summary.json and scenario.yaml say why; no solution files), 2 bad input (no
-/// files).
+/// Runs the command: writes solution.sto, metabolic.sto, hand_path.sto, verification.json,
+/// motion.glb, the plots, scenario.yaml (the scenario as read), summary.json and report.html.
+/// Returns the exit code: 0 solved, 1 not solved (summary.json and scenario.yaml say why; no
+/// solution files), 2 bad input (no files).
 int runLeverCommand(const LeverCommandOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace dhsim::studies
