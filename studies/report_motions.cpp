@@ -123,13 +123,15 @@ bool simulationPlot(const fs::path& folder, ReportMotion& m) {
   if (!fs::is_regular_file(file)) return false;
   const engine::Trajectory forces = engine::readSto(file.string(), {});
   if (forces.numRows() < 2) return false;
-  std::vector<std::string> vertical;
+  std::vector<std::string> vertical;  // grf/<contact group>/z, N (engine/simulation/simulator.h)
   for (const std::string& c : forces.columns())
-    if (c.size() > 10 && c.compare(c.size() - 10, 10, "/force_z_N") == 0) vertical.push_back(c);
+    if (c.rfind("grf/", 0) == 0 && c.size() > 6 && c.compare(c.size() - 2, 2, "/z") == 0)
+      vertical.push_back(c);
   const std::vector<CursorPanel> panels =
-      nonEmpty({panelOf(forces, "vertical force (N)", vertical)});
+      nonEmpty({panelOf(forces, "vertical ground reaction (N)", vertical)});
   if (panels.empty()) return false;
-  m.plot = cursorPlotSpec("Contact forces (forces.sto)", "time (s)", forces.time_s(), panels);
+  m.plot =
+      cursorPlotSpec("Ground reaction forces (forces.sto)", "time (s)", forces.time_s(), panels);
   m.map = clockMap(forces, false);
   return true;
 }

@@ -8,7 +8,7 @@
 //   - a march (march.sto, and summary.json's "motion": which stretch of the route each part of
 //     motion.glb walks): core temperature and heart rate over the distance, the cursor crossing
 //     each stretch while its gait is shown;
-//   - a forward simulation (forces.sto): its ground contact forces over time.
+//   - a forward simulation (forces.sto): the vertical ground reaction of each contact group.
 //
 // Any other motion.glb is shown without a plot; a folder with no motion but a posture.glb or
 // avatar.glb shows that pose.

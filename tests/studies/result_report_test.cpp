@@ -215,6 +215,31 @@ TEST(ResultReport, AMarchsCursorCrossesEachStretchWhileItsGaitIsShown) {
   EXPECT_TRUE(old.front().plot.is_null());
 }
 
+TEST(ResultReport, ASimulationsCursorFollowsItsClockOverTheGroundReactions) {
+  const fs::path dir = freshDir("simulation_motion");
+  dhsim::engine::Trajectory forces(
+      {"tau/hip_flexion_r", "grf/foot_r/x", "grf/foot_r/z", "grf/foot_l/z", "com/z"});
+  for (int k = 0; k <= 10; ++k) {
+    Eigen::VectorXd row(5);
+    row << 1.0, 2.0, 300.0 + k, 400.0 - k, 0.9;
+    forces.append(0.5 + 0.1 * k, row);
+  }
+  dhsim::engine::writeSto(forces, (dir / "forces.sto").string(), {});
+  writeText(dir / "motion.glb", "glTF");
+  writeText(dir / "summary.json", R"({"status": "duration"})");
+  const auto motions = findReportMotions(dir.string());
+  ASSERT_EQ(motions.size(), 1u);
+  const auto& m = motions.front();
+  ASSERT_TRUE(m.plot.is_object());
+  ASSERT_EQ(m.plot["panels"].size(), 1u);
+  ASSERT_EQ(m.plot["panels"][0]["series"].size(), 2u);
+  EXPECT_EQ(m.plot["panels"][0]["series"][0]["name"], "grf/foot_r/z");
+  EXPECT_EQ(m.plot["panels"][0]["series"][1]["name"], "grf/foot_l/z");
+  EXPECT_EQ(m.map["period_s"].get<double>(), 0.0);  // played once, not a cycle
+  EXPECT_NEAR(m.map["x"][0].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(m.map["anim_s"][1].get<double>(), 1.0, 1e-12);
+}
+
 TEST(ResultReport, AVeryLongSeriesIsThinnedKeepingBothEnds) {
   std::vector<double> x(10001), y(10001);
   for (size_t i = 0; i < x.size(); ++i) x[i] = y[i] = static_cast<double>(i);
