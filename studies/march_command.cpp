@@ -393,8 +393,11 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
     const engine::Trajectory physiology = physiologyTimeline(result.physiology);
     engine::writeSto(physiology, folder.path("physiology.sto"), {}, "physiology",
                      {{"scenario", sc.name}});
-    writePhysiologyPlots(physiology, folder);
-    writePlots(timeline, folder);
+    // A march that ended where it started (no gait at the first step) has nothing to plot.
+    if (timeline.numRows() >= 2 && physiology.numRows() >= 2) {
+      writePhysiologyPlots(physiology, folder);
+      writePlots(timeline, folder);
+    }
     writeGaits(result, folder, o, err);
     const std::vector<MotionSegment> stretches = writeMotion(result, folder);
     summary = summarize(sc, result);

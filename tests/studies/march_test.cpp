@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -291,8 +292,12 @@ TEST(MarchStudy, HeatWithoutWaterEndsTheMarchEarly) {
   EXPECT_NEAR(r.end_distance_m, 1.3 * r.end_s, 1e-6);
   const physiology::TimelineSample& last = r.samples.back().person;
   // It ends where the limit is entered, not at the next sample.
-  if (r.end_reason == "core_temperature") EXPECT_NEAR(last.core_temp_C, 39.5, 1e-3);
-  if (r.end_reason == "body_mass_loss") EXPECT_NEAR(last.body_mass_loss_pct, 2.0, 1e-3);
+  if (r.end_reason == "core_temperature") {
+    EXPECT_NEAR(last.core_temp_C, 39.5, 1e-3);
+  }
+  if (r.end_reason == "body_mass_loss") {
+    EXPECT_NEAR(last.body_mass_loss_pct, 2.0, 1e-3);
+  }
   EXPECT_EQ(r.samples.back().t_s, r.end_s);
 }
 
@@ -318,6 +323,34 @@ TEST(MarchCommand, TheTimelineBalancesEnergyAndWaterAndDownhillCostsLess) {
   EXPECT_TRUE(s["completed"].get<bool>());
   EXPECT_EQ(s["end_reason"], "route_completed");
   EXPECT_NEAR(s["end_distance_km"].get<double>(), 12 * 60 * 1.3 / 1000.0, 1e-9);
+
+  // motion.glb walks the route stretch by stretch: level, then downhill from 6 min (0.468 km),
+  // end to end along the route and along the animation, each with the gait walked there.
+  const nlohmann::json& stretches = s["motion"];
+  ASSERT_GE(stretches.size(), 2u) << stretches.dump();
+  EXPECT_EQ(stretches.front()["start_km"].get<double>(), 0.0);
+  EXPECT_NEAR(stretches.back()["end_km"].get<double>(), s["end_distance_km"].get<double>(), 1e-9);
+  bool downhill_starts_at_6_min = false;
+  for (size_t i = 0; i < stretches.size(); ++i) {
+    const nlohmann::json& st = stretches[i];
+    EXPECT_TRUE(fs::is_directory(out / st["gait"].get<std::string>())) << st.dump();
+    EXPECT_GT(st["end_km"].get<double>(), st["start_km"].get<double>());
+    EXPECT_GT(st["animation_end_s"].get<double>(), st["animation_start_s"].get<double>());
+    if (i == 0) continue;
+    EXPECT_EQ(st["start_km"].get<double>(), stretches[i - 1]["end_km"].get<double>());
+    EXPECT_GT(st["animation_start_s"].get<double>(),
+              stretches[i - 1]["animation_end_s"].get<double>());
+    EXPECT_NE(st["gait"], stretches[i - 1]["gait"]);
+    downhill_starts_at_6_min |= std::abs(st["start_km"].get<double>() - 0.468) < 1e-9;
+  }
+  EXPECT_TRUE(downhill_starts_at_6_min) << stretches.dump();
+  // The report follows them with the march over the route.
+  const std::string report = [&] {
+    std::ifstream in(out / "report.html");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  EXPECT_NE(report.find("Core temperature and heart rate over the route (march.sto)"),
+            std::string::npos);
 
   // The physiology every 10 s: fine enough for the trapezoid to resolve the VO2 kinetics.
   const engine::Trajectory t = engine::readSto((out / "physiology.sto").string(), {});
