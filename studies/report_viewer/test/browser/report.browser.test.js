@@ -166,10 +166,22 @@ describe('the report of a sweep', { skip: !SWEEP && 'DHSIM_REPORT_SWEEP is not s
   });
   after(async () => browser?.close());
 
-  test('loads with no console error and its plots shown', async () => {
+  test('loads with no console error, its plots shown, within the laptop screen\'s width', async () => {
     assert.deepEqual(report.problems, []);
     assert.deepEqual(report.remote, []);
-    assert.ok((await report.page.locator('figure img').count()) > 0);
+    const plots = expectedPlots(join(SWEEP, 'plots')).map((p) => `plots/${p}`);
+    assert.ok(plots.length > 0);
+    for (const plot of plots) {
+      const width = await report.page
+        .locator(`figure[data-file="${plot}"] img`)
+        .evaluate((img) => (img.complete ? img.naturalWidth : 0));
+      assert.ok(width > 0, `${plot} is not shown`);
+    }
+    const { scroll, inner } = await report.page.evaluate(() => ({
+      scroll: document.documentElement.scrollWidth,
+      inner: window.innerWidth,
+    }));
+    assert.ok(scroll <= inner, `${scroll} px of page in a ${inner} px window`);
   });
 
   test('a click on a column sorts the cases by it, a second click the other way', async () => {
