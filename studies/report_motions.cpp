@@ -22,8 +22,8 @@ std::vector<double> column(const engine::Trajectory& t, const std::string& name)
 
 /// The panel of those of `names` that `t` has; empty when it has none.
 CursorPanel panelOf(const engine::Trajectory& t, const std::string& y_label,
-                    const std::vector<std::string>& names) {
-  CursorPanel panel{y_label, {}, {}};
+                    const std::vector<std::string>& names, double min_span = 0.0) {
+  CursorPanel panel{y_label, {}, {}, min_span};
   for (const std::string& name : names) {
     std::vector<double> values = column(t, name);
     if (values.empty()) continue;
@@ -69,10 +69,13 @@ bool leverPlot(const fs::path& folder, ReportMotion& m) {
   if (!fs::is_regular_file(file)) return false;
   const engine::Trajectory path = engine::readSto(file.string(), {});
   if (path.numRows() < 2) return false;
+  // Each axis spans at least 10 cm: the hand's distance from the handle within the solver's
+  // tolerance (0.1 mm) is drawn as the flat line it is.
+  constexpr double kLeastSpan_m = 0.10;
   const std::vector<CursorPanel> panels = nonEmpty({
-      panelOf(path, "forward, x (m)", {"hand/x_m", "handle/x_m"}),
-      panelOf(path, "up, z (m)", {"hand/z_m", "handle/z_m"}),
-      panelOf(path, "left, y (m)", {"hand/y_m", "handle/y_m"}),
+      panelOf(path, "forward, x (m)", {"hand/x_m", "handle/x_m"}, kLeastSpan_m),
+      panelOf(path, "up, z (m)", {"hand/z_m", "handle/z_m"}, kLeastSpan_m),
+      panelOf(path, "left, y (m)", {"hand/y_m", "handle/y_m"}, kLeastSpan_m),
   });
   if (panels.empty()) return false;
   m.plot = cursorPlotSpec("The hand's path and the handle's, ground frame (hand_path.sto)",
@@ -161,7 +164,9 @@ nlohmann::json cursorPlotSpec(const std::string& title, const std::string& x_lab
     nlohmann::json series = nlohmann::json::array();
     for (size_t k = 0; k < p.names.size(); ++k)
       series.push_back({{"name", p.names[k]}, {"y", pick(p.values[k])}});
-    spec["panels"].push_back({{"y_label", p.y_label}, {"series", series}});
+    nlohmann::json panel = {{"y_label", p.y_label}, {"series", series}};
+    if (p.min_span > 0.0) panel["min_span"] = p.min_span;
+    spec["panels"].push_back(panel);
   }
   return spec;
 }

@@ -40,6 +40,7 @@ struct CursorPanel {
   std::string y_label;
   std::vector<std::string> names;
   std::vector<std::vector<double>> values;
+  double min_span = 0.0;  ///< the y axis spans at least this much (in the series' unit)
 };
 inline constexpr size_t kMaxPlotPoints = 1500;
 nlohmann::json cursorPlotSpec(const std::string& title, const std::string& x_label,

@@ -240,6 +240,33 @@ TEST(ResultReport, ASimulationsCursorFollowsItsClockOverTheGroundReactions) {
   EXPECT_NEAR(m.map["anim_s"][1].get<double>(), 1.0, 1e-12);
 }
 
+TEST(ResultReport, TheLeversHandPathIsPlottedOnAxesOfAtLeastTenCentimetres) {
+  const fs::path dir = freshDir("lever_motion");
+  dhsim::engine::Trajectory path(
+      {"hand/x_m", "hand/y_m", "hand/z_m", "handle/x_m", "handle/y_m", "handle/z_m"});
+  for (int k = 0; k <= 12; ++k) {
+    Eigen::VectorXd row(6);
+    const double z = 1.04 - 0.4 * k / 12.0;
+    row << 0.1 + 1e-5 * (k % 2), -0.3, z, 0.1, -0.3, z;
+    path.append(2.0 * k / 12.0, row);
+  }
+  dhsim::engine::writeSto(path, (dir / "hand_path.sto").string(), {});
+  writeText(dir / "motion.glb", "glTF");
+  writeText(dir / "summary.json", R"({"status": "solved"})");
+  const auto motions = findReportMotions(dir.string());
+  ASSERT_EQ(motions.size(), 1u);
+  const nlohmann::json& plot = motions.front().plot;
+  ASSERT_EQ(plot["panels"].size(), 3u);
+  for (const nlohmann::json& panel : plot["panels"]) {
+    EXPECT_EQ(panel["min_span"].get<double>(), 0.10) << panel["y_label"];
+    ASSERT_EQ(panel["series"].size(), 2u);
+    EXPECT_EQ(panel["series"][0]["name"].get<std::string>().rfind("hand/", 0), 0u);
+    EXPECT_EQ(panel["series"][1]["name"].get<std::string>().rfind("handle/", 0), 0u);
+  }
+  EXPECT_EQ(motions.front().map["period_s"].get<double>(), 0.0);
+  EXPECT_EQ(motions.front().map["x"], nlohmann::json({0.0, 2.0}));
+}
+
 TEST(ResultReport, AVeryLongSeriesIsThinnedKeepingBothEnds) {
   std::vector<double> x(10001), y(10001);
   for (size_t i = 0; i < x.size(); ++i) x[i] = y[i] = static_cast<double>(i);

@@ -1,10 +1,12 @@
 // A time-series plot drawn as SVG whose vertical cursor marks a value of x, with the series'
 // values there in the legend. Stacked panels share the x axis, each with its own y axis.
 //
-// spec: {title, x_label, x: [...], panels: [{y_label, series: [{name, y: [...]}]}]}
+// spec: {title, x_label, x: [...], panels: [{y_label, min_span, series: [{name, y: [...]}]}]},
+// min_span (optional) the least range of a panel's y axis, so that differences too small to
+// matter (a solver's tolerance) are drawn flat rather than magnified to the panel's height.
 
 import { interpolate } from './animation_map.js';
-import { extent, formatNumber, linearScale, niceTicks } from './plot_scales.js';
+import { extent, formatNumber, linearScale, niceTicks, tickLabel } from './plot_scales.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const WIDTH = 560;
@@ -51,14 +53,15 @@ export class CursorPlot {
     panels.forEach((panel, p) => {
       const top = MARGIN.top + p * (PANEL_HEIGHT + MARGIN.gap);
       const bottom = top + PANEL_HEIGHT;
-      const [y0, y1] = extent(panel.series.map((s) => s.y));
+      const [y0, y1] = extent(panel.series.map((s) => s.y), panel.min_span ?? 0);
       const yScale = linearScale(y0, y1, bottom, top);
       const g = element('g', { class: 'panel' }, this.svg);
       element('rect', { x: left, y: top, width: right - left, height: PANEL_HEIGHT, class: 'frame' }, g);
-      for (const v of niceTicks(y0, y1, 4)) {
+      const yTicks = niceTicks(y0, y1, 4);
+      for (const v of yTicks) {
         const y = yScale(v);
         element('line', { x1: left - 4, x2: right, y1: y, y2: y, class: 'grid' }, g);
-        text(formatNumber(v, 3), { x: left - 6, y: y + 4, 'text-anchor': 'end', class: 'tick' }, g);
+        text(tickLabel(v, yTicks[1] - yTicks[0]), { x: left - 6, y: y + 4, 'text-anchor': 'end', class: 'tick' }, g);
       }
       const labelY = (top + bottom) / 2;
       text(panel.y_label, {
@@ -81,10 +84,11 @@ export class CursorPlot {
     });
 
     const xAxisY = MARGIN.top + plotHeight;
-    for (const v of niceTicks(x0, x1, 6)) {
+    const xTicks = niceTicks(x0, x1, 6);
+    for (const v of xTicks) {
       const x = this.xScale(v);
       element('line', { x1: x, x2: x, y1: xAxisY, y2: xAxisY + 4, class: 'grid' }, this.svg);
-      text(formatNumber(v, 3), { x, y: xAxisY + 18, 'text-anchor': 'middle', class: 'tick' }, this.svg);
+      text(tickLabel(v, xTicks[1] - xTicks[0]), { x, y: xAxisY + 18, 'text-anchor': 'middle', class: 'tick' }, this.svg);
     }
     text(spec.x_label, { x: (left + right) / 2, y: height - 6, 'text-anchor': 'middle', class: 'axis-label' }, this.svg);
     this.cursor = element('line', { x1: left, x2: left, y1: MARGIN.top, y2: xAxisY, class: 'cursor' }, this.svg);

@@ -1,7 +1,10 @@
 // Axes of the cursor plot: extents, round tick values and their labels.
 
-/** [min, max] of the finite values of all arrays; [0, 1] when there are none. */
-export function extent(arrays) {
+/**
+ * [min, max] of the finite values of all arrays, widened about its middle to at least `minSpan`;
+ * [0, 1] when there are none.
+ */
+export function extent(arrays, minSpan = 0) {
   let lo = Infinity;
   let hi = -Infinity;
   for (const a of arrays) {
@@ -13,6 +16,10 @@ export function extent(arrays) {
     }
   }
   if (lo > hi) return [0, 1];
+  if (hi - lo < minSpan) {
+    const middle = 0.5 * (lo + hi);
+    return [middle - 0.5 * minSpan, middle + 0.5 * minSpan];
+  }
   if (lo === hi) {
     const pad = lo === 0 ? 1 : Math.abs(lo) * 0.05;
     return [lo - pad, hi + pad];
@@ -29,6 +36,13 @@ export function niceTicks(lo, hi, count = 5) {
   const ticks = [];
   for (let v = first; v <= hi + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
   return ticks;
+}
+
+/** A tick's label: as many decimals as the step between ticks needs, no more. */
+export function tickLabel(v, step) {
+  const decimals = Math.min(10, Math.max(0, -Math.floor(Math.log10(step) + 1e-9)));
+  const text = v.toFixed(decimals);
+  return /^-0(\.0*)?$/.test(text) ? text.slice(1) : text;
 }
 
 /** A number rounded for reading: `digits` significant digits, no exponent between 1e-3 and 1e6. */

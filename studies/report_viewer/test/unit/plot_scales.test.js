@@ -1,7 +1,7 @@
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
-import { extent, formatNumber, linearScale, niceTicks } from '../../src/plot_scales.js';
+import { extent, formatNumber, linearScale, niceTicks, tickLabel } from '../../src/plot_scales.js';
 
 test('extent skips values that are not finite and widens a single value', () => {
   assert.deepEqual(extent([[3, NaN, -2], [Infinity, 7]]), [-2, 7]);
@@ -36,4 +36,21 @@ test('linearScale maps the ends of the domain onto the ends of the range', () =>
   assert.equal(s(2), 100);
   assert.equal(s(6), 0);
   assert.equal(s(4), 50);
+});
+
+test('a least span widens a flat range about its middle and leaves a wider one alone', () => {
+  const [lo, hi] = extent([[0.10001, 0.09999]], 0.04);
+  assert.ok(Math.abs(lo - 0.08) < 1e-12 && Math.abs(hi - 0.12) < 1e-12, `${lo}, ${hi}`);
+  assert.deepEqual(extent([[1, 3]], 0.04), [1, 3]);
+});
+
+test('tick labels carry the decimals their step needs', () => {
+  assert.equal(tickLabel(0.25, 0.05), '0.25');
+  assert.equal(tickLabel(0.2, 0.05), '0.20');
+  assert.equal(tickLabel(37.1, 0.1), '37.1');
+  assert.equal(tickLabel(1500, 500), '1500');
+  assert.equal(tickLabel(-1e-17, 0.2), '0.0');
+  const ticks = niceTicks(0.0999, 0.1001, 4);
+  const labels = ticks.map((v) => tickLabel(v, ticks[1] - ticks[0]));
+  assert.equal(new Set(labels).size, labels.length, `labels ${labels} repeat`);
 });
