@@ -403,6 +403,23 @@ TEST(SweepCommand, TheBuiltInExampleRunsByItsName) {
       tallest = row["values"]["joint_displacement"].get<double>();
   }
   EXPECT_GT(smallest, tallest);
+  // The sweep's report and every case's.
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  for (const nlohmann::json& row : table["rows"])
+    EXPECT_TRUE(fs::exists(dir / "cases" / row["id"].get<std::string>() / "report.html"))
+        << row["id"];
+
+  // --no-report: none, for the sweep or its cases.
+  const fs::path bare = freshDir("example_without_reports");
+  const CommandRun quiet =
+      runDhsim("sweep --quiet --no-report --scenario cab-sweep --out " + bare.string());
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_FALSE(fs::exists(bare / "report.html"));
+  size_t reports = 0;
+  for (const auto& e : fs::recursive_directory_iterator(bare))
+    reports += e.path().filename() == "report.html";
+  EXPECT_EQ(reports, 0u);
+  EXPECT_EQ(readText(bare / "sweep.csv"), readText(dir / "sweep.csv"));
 }
 
 TEST(SweepCommand, BadInputIsNamedWithExitTwo) {
