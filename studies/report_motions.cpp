@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "engine/simulation/trajectory_io.h"
+#include "studies/report_html.h"
 
 namespace dhsim::studies {
 namespace {
@@ -109,10 +110,18 @@ bool marchPlot(const fs::path& folder, ReportMotion& m) {
   if (panels.empty()) return false;
   nlohmann::json anim = nlohmann::json::array(), x = nlohmann::json::array();
   for (const nlohmann::json& s : stretches) {
-    anim.push_back(s.at("animation_start_s").get<double>());
-    x.push_back(s.at("start_km").get<double>());
-    anim.push_back(s.at("animation_end_s").get<double>());
-    x.push_back(s.at("end_km").get<double>());
+    const double start_s = s.at("animation_start_s").get<double>();
+    const double end_s = s.at("animation_end_s").get<double>();
+    const double start_km = s.at("start_km").get<double>(), end_km = s.at("end_km").get<double>();
+    anim.push_back(start_s);
+    x.push_back(start_km);
+    anim.push_back(end_s);
+    x.push_back(end_km);
+    m.captions.push_back(
+        {{"start_s", start_s},
+         {"end_s", end_s},
+         {"text", "km " + numberForReading(start_km) + " to " + numberForReading(end_km) +
+                      ", walked with " + s.value("gait", std::string("its gait"))}});
   }
   m.plot = cursorPlotSpec("Core temperature and heart rate over the route (march.sto)",
                           "distance (km)", distance_km, panels);
@@ -195,8 +204,10 @@ std::vector<ReportMotion> findReportMotions(const std::string& dir) {
   if (motions.empty()) {
     for (const char* pose : {"posture.glb", "avatar.glb"}) {
       if (!fs::is_regular_file(root / pose)) continue;
-      motions.push_back(
-          {pose, std::string("The ") + (pose[0] == 'p' ? "posture" : "avatar"), nullptr, nullptr});
+      ReportMotion still;
+      still.glb_file = pose;
+      still.title = std::string("The ") + (pose[0] == 'p' ? "posture" : "avatar");
+      motions.push_back(std::move(still));
       break;
     }
   }

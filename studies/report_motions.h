@@ -27,6 +27,9 @@ struct ReportMotion {
   nlohmann::json plot;
   /// Animation time to the plot's x (animation_map.js: period_s, anim_s, x); null without a plot.
   nlohmann::json map;
+  /// What each part of the animation shows: [{start_s, end_s, text}], shown under the viewer
+  /// while it plays that part; empty when the whole motion is one thing.
+  nlohmann::json captions = nlohmann::json::array();
 };
 
 /// The motions of the result folder `dir` and of its subfolders one level down (the fitness

@@ -141,7 +141,11 @@ MotionsHtml motionsHtml(const fs::path& root) {
         "</section>\n";
     out.scripts += "<script type=\"application/octet-stream\" id=\"" + glb + "\">" +
                    base64Encode(readFileBytes((root / m.glb_file).string())) + "</script>\n";
-    out.data.push_back({{"section", section}, {"glb", glb}, {"plot", m.plot}, {"map", m.map}});
+    out.data.push_back({{"section", section},
+                        {"glb", glb},
+                        {"plot", m.plot},
+                        {"map", m.map},
+                        {"captions", m.captions}});
   }
   return out;
 }

@@ -207,6 +207,11 @@ TEST(ResultReport, AMarchsCursorCrossesEachStretchWhileItsGaitIsShown) {
   EXPECT_EQ(m.map["period_s"].get<double>(), 0.0);
   EXPECT_EQ(m.map["anim_s"], nlohmann::json({0.0, 2.2, 2.201, 4.3}));
   EXPECT_EQ(m.map["x"], nlohmann::json({0.0, 0.39, 0.39, 1.56}));
+  // Under the viewer, which stretch is playing.
+  ASSERT_EQ(m.captions.size(), 2u);
+  EXPECT_EQ(m.captions[1]["start_s"].get<double>(), 2.201);
+  EXPECT_EQ(m.captions[1]["end_s"].get<double>(), 4.3);
+  EXPECT_EQ(m.captions[1]["text"], "km 0.39 to 1.56, walked with gaits/01");
 
   // A march folder from before the stretches were recorded: the motion without a plot.
   writeText(dir / "summary.json", R"({"status": "simulated"})");

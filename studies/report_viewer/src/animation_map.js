@@ -39,3 +39,9 @@ export function cursorX(map, t_s) {
   }
   return interpolate(map.anim_s, map.x, t);
 }
+
+/** The text of the caption [{start_s, end_s, text}] that holds animation time t_s; "" if none. */
+export function captionAt(captions, t_s) {
+  const found = captions.find((c) => t_s >= c.start_s && t_s <= c.end_s);
+  return found ? found.text : '';
+}

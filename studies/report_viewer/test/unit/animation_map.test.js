@@ -1,7 +1,7 @@
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
-import { cursorX, interpolate, intervalIndex } from '../../src/animation_map.js';
+import { captionAt, cursorX, interpolate, intervalIndex } from '../../src/animation_map.js';
 
 test('intervalIndex finds the interval holding a value and clamps to the ends', () => {
   const xs = [0, 1, 2, 4];
@@ -36,4 +36,16 @@ test('a march map carries each gait shown onto the stretch of the route it was w
   assert.ok(Math.abs(cursorX(march, 1) - 2.5) < 1e-12);
   assert.ok(Math.abs(cursorX(march, 3) - 8.5) < 1e-12);
   assert.equal(cursorX(march, 4), 12);
+});
+
+test('the caption is the one of the part of the animation playing, none in a gap', () => {
+  const captions = [
+    { start_s: 0, end_s: 2, text: 'km 0 to 5, walked with gaits/00' },
+    { start_s: 2.001, end_s: 4, text: 'km 5 to 12, walked with gaits/01' },
+  ];
+  assert.equal(captionAt(captions, 0), captions[0].text);
+  assert.equal(captionAt(captions, 1.5), captions[0].text);
+  assert.equal(captionAt(captions, 3), captions[1].text);
+  assert.equal(captionAt(captions, 2.0005), '');
+  assert.equal(captionAt([], 1), '');
 });
