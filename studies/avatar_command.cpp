@@ -73,7 +73,8 @@ int runAvatarCommand(const AvatarCommandOptions& o, std::ostream& out, std::ostr
     } else {
       out << formatTable(summary);
       if (o.out_dir)
-        out << "\nwrote " << *o.out_dir << "/{avatar.yaml, avatar.glb, summary.json}\n";
+        out << "\nwrote " << *o.out_dir << "/{avatar.yaml, avatar.glb, summary.json"
+            << (o.report ? ", report.html}\n" : "}\n");
     }
     return 0;
   } catch (const models::AvatarFileError& e) {

@@ -84,7 +84,7 @@ int runGraspCommand(const GraspCommandOptions& o, std::ostream& out, std::ostrea
       out << line;
     }
     out << "(N m; strength in the direction of the total torque)\nwrote " << o.out_dir
-        << "/{summary.json, posture.glb}\n";
+        << "/{summary.json, posture.glb" << (o.report ? ", report.html}\n" : "}\n");
     return 0;
   } catch (const ScenarioError& e) {
     err << "dhsim grasp: error: " << e.what() << "\n";

@@ -418,7 +418,8 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
         summary["body_mass_loss_pct"].get<double>(), summary["peak_core_temp_C"].get<double>(),
         summary["peak_hr_bpm"].get<double>(), result.gait_solves, result.cache_hits);
     out << line << "wrote " << o.out_dir
-        << "/{march.sto, physiology.sto, gaits/, motion.glb, *.png, summary.json}\n";
+        << "/{march.sto, physiology.sto, gaits/, motion.glb, *.png, summary.json"
+        << (o.report ? ", report.html}\n" : "}\n");
     return 0;
   } catch (const ScenarioError& e) {
     return sealFailedRun(folder, summary, e.what(), "dhsim march", err);

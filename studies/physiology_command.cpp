@@ -333,7 +333,7 @@ int runPhysiologyCommand(const PhysiologyCommandOptions& o, std::ostream& out, s
           summary["peak_hr_bpm"].get<double>(), summary["mean_vo2_L_min"].get<double>(),
           result.events.size());
       out << o.scenario << ": " << line << "wrote " << o.out_dir
-          << "/{physiology.sto, *.png, summary.json}\n";
+          << "/{physiology.sto, *.png, summary.json" << (o.report ? ", report.html}\n" : "}\n");
       return 0;
     } catch (const std::invalid_argument&) {
       throw;

@@ -182,7 +182,9 @@ int runPostureCommand(const PostureCommandOptions& o, std::ostream& out, std::os
     }
     j.update(timing);
     out << (o.json ? j.dump(2) + "\n" : formatTable(avatar, solution));
-    if (!o.json && o.out_dir) out << "wrote " << *o.out_dir << "/{summary.json, posture.glb}\n";
+    if (!o.json && o.out_dir)
+      out << "wrote " << *o.out_dir << "/{summary.json, posture.glb"
+          << (o.report ? ", report.html}\n" : "}\n");
     return 0;
   } catch (const ScenarioError& e) {
     err << "dhsim posture: error: " << e.what() << "\n";
