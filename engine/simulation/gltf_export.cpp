@@ -4,9 +4,12 @@
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 
 namespace dhsim::engine {
 namespace {
@@ -79,6 +82,44 @@ aiMesh* makeCapsule(const std::string& name, const Eigen::Vector3d& p0, const Ei
   return mesh;
 }
 
+/// A box of edge lengths `size` centred on the origin, axis-aligned, with flat-face normals.
+aiMesh* makeBox(const std::string& name, const Eigen::Vector3d& size, unsigned material) {
+  auto* mesh = new aiMesh();
+  mesh->mName = name;
+  mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  mesh->mMaterialIndex = material;
+  mesh->mNumVertices = 24;
+  mesh->mVertices = new aiVector3D[24];
+  mesh->mNormals = new aiVector3D[24];
+  mesh->mNumFaces = 12;
+  mesh->mFaces = new aiFace[12];
+  const Eigen::Vector3d half = 0.5 * size;
+  unsigned v = 0, f = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {1.0, -1.0}) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+      normal[axis] = sign;
+      const unsigned first = v;
+      for (const auto& [ua, ub] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
+        Eigen::Vector3d corner;
+        corner[axis] = sign * half[axis];
+        corner[a] = ua * half[a];
+        corner[b] = sign * ub * half[b];  // counter-clockwise seen from outside
+        mesh->mVertices[v] = toAi(corner);
+        mesh->mNormals[v] = toAi(normal);
+        ++v;
+      }
+      for (const auto& tri : {std::array<unsigned, 3>{0, 1, 2}, {0, 2, 3}}) {
+        aiFace& face = mesh->mFaces[f++];
+        face.mNumIndices = 3;
+        face.mIndices = new unsigned[3]{first + tri[0], first + tri[1], first + tri[2]};
+      }
+    }
+  }
+  return mesh;
+}
+
 /// Ground-frame poses X_GF of every segment's frame for posture q.
 std::vector<Eigen::Isometry3d> segmentPoses(const AvatarSystem& avatar, SimTK::State& state,
                                             const Eigen::VectorXd& q) {
@@ -90,20 +131,31 @@ std::vector<Eigen::Isometry3d> segmentPoses(const AvatarSystem& avatar, SimTK::S
   return poses;
 }
 
-/// A scene with one capsule node per segment under a root that turns z-up into glTF's y-up.
+aiMaterial* colourMaterial(const aiColor4D& colour) {
+  auto* material = new aiMaterial();
+  material->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
+  material->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
+  return material;
+}
+
+/// A scene with one capsule node per segment under a root that turns z-up into glTF's y-up, and
+/// each piece of equipment with a display size as a box node under its segment's node: at its
+/// centre of mass, its edges along the ground axes in the neutral posture (as its size is given).
 std::unique_ptr<aiScene> buildScene(const AvatarSystem& avatar,
                                     const std::vector<Eigen::Isometry3d>& poses) {
   const auto& segments = avatar.model().segments();
+  std::vector<const EquipmentItem*> boxes;
+  for (const EquipmentItem& item : avatar.options().equipment)
+    if (item.size_m.minCoeff() > 0.0 && avatar.model().findSegment(item.segment) >= 0)
+      boxes.push_back(&item);
   auto scene = std::make_unique<aiScene>();
-  scene->mNumMaterials = 1;
-  scene->mMaterials = new aiMaterial*[1];
-  scene->mMaterials[0] = new aiMaterial();
-  const aiColor4D skin(0.80f, 0.62f, 0.50f, 1.0f);
-  scene->mMaterials[0]->AddProperty(&skin, 1, AI_MATKEY_COLOR_DIFFUSE);
-  scene->mMaterials[0]->AddProperty(&skin, 1, AI_MATKEY_BASE_COLOR);
+  scene->mNumMaterials = 2;
+  scene->mMaterials = new aiMaterial*[2];
+  scene->mMaterials[0] = colourMaterial(aiColor4D(0.80f, 0.62f, 0.50f, 1.0f));  // skin
+  scene->mMaterials[1] = colourMaterial(aiColor4D(0.33f, 0.37f, 0.24f, 1.0f));  // equipment
 
-  scene->mNumMeshes = static_cast<unsigned>(segments.size());
-  scene->mMeshes = new aiMesh*[segments.size()];
+  scene->mNumMeshes = static_cast<unsigned>(segments.size() + boxes.size());
+  scene->mMeshes = new aiMesh*[scene->mNumMeshes];
   scene->mRootNode = new aiNode("dhsim_avatar");
   Eigen::Isometry3d z_up_to_y_up = Eigen::Isometry3d::Identity();
   z_up_to_y_up.linear() = Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -119,6 +171,34 @@ std::unique_ptr<aiScene> buildScene(const AvatarSystem& avatar,
     node->mNumMeshes = 1;
     node->mMeshes = new unsigned[1]{static_cast<unsigned>(s)};
     scene->mRootNode->mChildren[s] = node;
+  }
+  if (boxes.empty()) return scene;
+
+  SimTK::State state = avatar.makeState();
+  const std::vector<Eigen::Isometry3d> neutral =
+      segmentPoses(avatar, state, avatar.model().neutralPosture());
+  std::vector<std::vector<aiNode*>> children(segments.size());
+  for (size_t k = 0; k < boxes.size(); ++k) {
+    const EquipmentItem& item = *boxes[k];
+    const auto s = static_cast<size_t>(avatar.model().findSegment(item.segment));
+    const unsigned mesh = static_cast<unsigned>(segments.size() + k);
+    scene->mMeshes[mesh] = makeBox(item.name, item.size_m, 1);
+    Eigen::Isometry3d X_FB = Eigen::Isometry3d::Identity();
+    X_FB.linear() = neutral[s].linear().transpose();
+    X_FB.translation() = item.com_m;
+    auto* node = new aiNode(item.name);
+    node->mParent = scene->mRootNode->mChildren[s];
+    node->mTransformation = toAi(X_FB);
+    node->mNumMeshes = 1;
+    node->mMeshes = new unsigned[1]{mesh};
+    children[s].push_back(node);
+  }
+  for (size_t s = 0; s < segments.size(); ++s) {
+    if (children[s].empty()) continue;
+    aiNode* parent = scene->mRootNode->mChildren[s];
+    parent->mNumChildren = static_cast<unsigned>(children[s].size());
+    parent->mChildren = new aiNode*[children[s].size()];
+    std::copy(children[s].begin(), children[s].end(), parent->mChildren);
   }
   return scene;
 }
