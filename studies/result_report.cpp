@@ -172,18 +172,9 @@ std::string resultHeader(const std::string& name, const nlohmann::json& summary)
   return html;
 }
 
-std::string sweepCell(const nlohmann::json& v) {
-  if (v.is_number()) {
-    const double x = v.get<double>();
-    nlohmann::json key = x;
-    return "<td class=\"number\" data-sort=\"" + key.dump() + "\">" + numberForReading(x) + "</td>";
-  }
-  if (v.is_string()) return "<td>" + htmlEscape(v.get<std::string>()) + "</td>";
-  return v.is_null() ? "<td></td>" : "<td>" + htmlEscape(v.dump()) + "</td>";
-}
-
 /// The sweep's cases as a sortable table: id (linked to the case's report where it has one),
-/// the axes' values, status, the case's numbers, the reason of a failure.
+/// the axes' values, status, the case's numbers, the reason of a failure. A number that is the
+/// same in every case is said once above the table instead of filling a column.
 std::string sweepTableHtml(const fs::path& root, const nlohmann::json& sweep) {
   std::vector<std::string> axes, values;
   for (const nlohmann::json& a : sweep.value("axes", nlohmann::json::array()))
@@ -196,19 +187,39 @@ std::string sweepTableHtml(const fs::path& root, const nlohmann::json& sweep) {
         values.push_back(it.key());
   }
   std::sort(values.begin(), values.end());
-
-  const auto header = [](const std::string& name) {
-    const std::string unit = unitOfName(name);
-    return "<th>" + htmlEscape(name) +
-           (unit.empty() ? "" : " <span class=\"unit\">(" + htmlEscape(unit) + ")</span>") +
-           "</th>";
+  const auto valueOf = [](const nlohmann::json& row, const std::string& name) {
+    const nlohmann::json case_values = row.value("values", nlohmann::json::object());
+    return case_values.value(name, nlohmann::json());
   };
+  std::vector<std::string> varying;
+  std::string same;
+  for (const std::string& v : values) {
+    const nlohmann::json first = rows.empty() ? nlohmann::json() : valueOf(rows.front(), v);
+    const bool constant =
+        rows.size() >= 2 && std::all_of(rows.begin(), rows.end(),
+                                        [&](const auto& r) { return valueOf(r, v) == first; });
+    if (!constant) {
+      varying.push_back(v);
+      continue;
+    }
+    const std::string unit = unitOfName(v);
+    same += std::string(same.empty() ? "" : ", ") + htmlEscape(v) + " " +
+            htmlEscape(first.is_number()
+                           ? numberForReading(first.get<double>())
+                           : (first.is_string() ? first.get<std::string>() : first.dump())) +
+            (unit.empty() ? "" : " " + htmlEscape(unit));
+  }
+  const bool any_reason = std::any_of(rows.begin(), rows.end(), [](const nlohmann::json& r) {
+    return !r.value("reason", std::string()).empty();
+  });
+
   std::string html =
-      "<div class=\"table-box\"><table class=\"sortable sweep\"><thead><tr><th>case</th>";
-  for (const std::string& a : axes) html += header(a);
+      same.empty() ? "" : "<p class=\"meta\">The same in every case: " + same + "</p>\n";
+  html += "<div class=\"table-box\"><table class=\"sortable sweep\"><thead><tr><th>case</th>";
+  for (const std::string& a : axes) html += headerHtml(a);
   html += "<th>status</th>";
-  for (const std::string& v : values) html += header(v);
-  html += "<th>wall_s <span class=\"unit\">(s)</span></th><th>reason</th></tr></thead><tbody>\n";
+  for (const std::string& v : varying) html += headerHtml(v);
+  html += headerHtml("wall_s") + (any_reason ? "<th>reason</th>" : "") + "</tr></thead><tbody>\n";
   for (const nlohmann::json& r : rows) {
     const std::string id = r.value("id", "");
     const bool has_report = !id.empty() && fs::is_regular_file(root / "cases" / id / "report.html");
@@ -218,13 +229,13 @@ std::string sweepTableHtml(const fs::path& root, const nlohmann::json& sweep) {
                  : htmlEscape(id)) +
             "</td>";
     const nlohmann::json case_axes = r.value("axes", nlohmann::json::object());
-    for (const std::string& a : axes) html += sweepCell(case_axes.value(a, nlohmann::json()));
+    for (const std::string& a : axes) html += valueCellHtml(case_axes.value(a, nlohmann::json()));
     const std::string status = r.value("status", "");
     html += "<td class=\"status " + statusClass(status) + "\">" + htmlEscape(status) + "</td>";
-    const nlohmann::json case_values = r.value("values", nlohmann::json::object());
-    for (const std::string& v : values) html += sweepCell(case_values.value(v, nlohmann::json()));
-    html += sweepCell(r.value("wall_s", nlohmann::json())) +
-            sweepCell(r.value("reason", nlohmann::json())) + "</tr>\n";
+    for (const std::string& v : varying) html += valueCellHtml(valueOf(r, v));
+    html += valueCellHtml(r.value("wall_s", nlohmann::json()));
+    if (any_reason) html += valueCellHtml(r.value("reason", nlohmann::json()));
+    html += "</tr>\n";
   }
   return html + "</tbody></table></div>\n";
 }

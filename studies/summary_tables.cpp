@@ -59,7 +59,80 @@ bool isTableCell(const nlohmann::json& v) {
   return !v.is_object() && !isArrayOfObjects(v);
 }
 
-std::string cellHtml(const nlohmann::json& v) {
+/// The scalars (and arrays of scalars) of `object` by dotted name, nested objects flattened.
+void flatten(const nlohmann::json& object, const std::string& prefix,
+             std::vector<std::pair<std::string, nlohmann::json>>& out) {
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object()) {
+      flatten(*it, name, out);
+    } else if (isTableCell(*it)) {
+      out.emplace_back(name, *it);
+    }
+  }
+}
+
+std::string lastPart(const std::string& dotted) {
+  const size_t dot = dotted.rfind('.');
+  return dot == std::string::npos ? dotted : dotted.substr(dot + 1);
+}
+
+std::string nameValueTable(const std::vector<std::pair<std::string, nlohmann::json>>& rows) {
+  std::string html =
+      "<div class=\"table-box\"><table class=\"summary\"><thead><tr><th>name</th><th>value</th>"
+      "<th>unit</th></tr></thead><tbody>\n";
+  for (const auto& [name, value] : rows) {
+    html += "<tr><td>" + htmlEscape(name) + "</td>" + valueCellHtml(value) + "<td class=\"unit\">" +
+            htmlEscape(unitOfName(lastPart(name))) + "</td></tr>\n";
+  }
+  return html + "</tbody></table></div>\n";
+}
+
+std::string elementsTable(const nlohmann::json& elements) {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::pair<std::string, nlohmann::json>>> rows;
+  for (const auto& e : elements) {
+    rows.emplace_back();
+    flatten(e, "", rows.back());
+    for (const auto& cell : rows.back())
+      if (std::find(columns.begin(), columns.end(), cell.first) == columns.end())
+        columns.push_back(cell.first);
+  }
+  std::string html = "<div class=\"table-box\"><table class=\"sortable\"><thead><tr><th>#</th>";
+  for (const auto& c : columns) html += headerHtml(c);
+  html += "</tr></thead><tbody>\n";
+  for (size_t r = 0; r < rows.size(); ++r) {
+    html += "<tr><td class=\"number\" data-sort=\"" + std::to_string(r) + "\">" +
+            std::to_string(r) + "</td>";
+    for (const auto& c : columns) {
+      const auto found = std::find_if(rows[r].begin(), rows[r].end(),
+                                      [&](const auto& cell) { return cell.first == c; });
+      html += found == rows[r].end() ? "<td></td>" : valueCellHtml(found->second);
+    }
+    html += "</tr>\n";
+  }
+  return html + "</tbody></table></div>\n";
+}
+
+/// Each nested object and array of objects of `object` below `prefix`, as its own table.
+void sectionTables(const nlohmann::json& object, const std::string& prefix, std::string& html) {
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (isArrayOfObjects(*it)) {
+      html += "<h3>" + htmlEscape(name) + "</h3>\n" + elementsTable(*it);
+    } else if (it->is_object() && !it->empty()) {
+      std::vector<std::pair<std::string, nlohmann::json>> rows;
+      for (auto member = it->begin(); member != it->end(); ++member)
+        if (isTableCell(*member)) rows.emplace_back(member.key(), *member);
+      if (!rows.empty()) html += "<h3>" + htmlEscape(name) + "</h3>\n" + nameValueTable(rows);
+      sectionTables(*it, name, html);
+    }
+  }
+}
+
+}  // namespace
+
+std::string valueCellHtml(const nlohmann::json& v) {
   if (v.is_number()) {
     const double x = v.get<double>();
     return "<td class=\"number\" data-sort=\"" + nlohmann::json(x).dump() + "\">" +
@@ -87,84 +160,11 @@ std::string cellHtml(const nlohmann::json& v) {
   return "<td>" + htmlEscape(v.dump()) + "</td>";
 }
 
-/// The scalars (and arrays of scalars) of `object` by dotted name, nested objects flattened.
-void flatten(const nlohmann::json& object, const std::string& prefix,
-             std::vector<std::pair<std::string, nlohmann::json>>& out) {
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (it->is_object()) {
-      flatten(*it, name, out);
-    } else if (isTableCell(*it)) {
-      out.emplace_back(name, *it);
-    }
-  }
-}
-
-std::string lastPart(const std::string& dotted) {
-  const size_t dot = dotted.rfind('.');
-  return dot == std::string::npos ? dotted : dotted.substr(dot + 1);
-}
-
-std::string nameValueTable(const std::vector<std::pair<std::string, nlohmann::json>>& rows) {
-  std::string html =
-      "<div class=\"table-box\"><table class=\"summary\"><thead><tr><th>name</th><th>value</th>"
-      "<th>unit</th></tr></thead><tbody>\n";
-  for (const auto& [name, value] : rows) {
-    html += "<tr><td>" + htmlEscape(name) + "</td>" + cellHtml(value) + "<td class=\"unit\">" +
-            htmlEscape(unitOfName(lastPart(name))) + "</td></tr>\n";
-  }
-  return html + "</tbody></table></div>\n";
-}
-
-std::string headerWithUnit(const std::string& name) {
+std::string headerHtml(const std::string& name) {
   const std::string unit = unitOfName(lastPart(name));
-  return htmlEscape(name) +
-         (unit.empty() ? "" : " <span class=\"unit\">(" + htmlEscape(unit) + ")</span>");
+  return "<th>" + htmlEscape(name) +
+         (unit.empty() ? "" : " <span class=\"unit\">(" + htmlEscape(unit) + ")</span>") + "</th>";
 }
-
-std::string elementsTable(const nlohmann::json& elements) {
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::pair<std::string, nlohmann::json>>> rows;
-  for (const auto& e : elements) {
-    rows.emplace_back();
-    flatten(e, "", rows.back());
-    for (const auto& cell : rows.back())
-      if (std::find(columns.begin(), columns.end(), cell.first) == columns.end())
-        columns.push_back(cell.first);
-  }
-  std::string html = "<div class=\"table-box\"><table class=\"sortable\"><thead><tr><th>#</th>";
-  for (const auto& c : columns) html += "<th>" + headerWithUnit(c) + "</th>";
-  html += "</tr></thead><tbody>\n";
-  for (size_t r = 0; r < rows.size(); ++r) {
-    html += "<tr><td class=\"number\" data-sort=\"" + std::to_string(r) + "\">" +
-            std::to_string(r) + "</td>";
-    for (const auto& c : columns) {
-      const auto found = std::find_if(rows[r].begin(), rows[r].end(),
-                                      [&](const auto& cell) { return cell.first == c; });
-      html += found == rows[r].end() ? "<td></td>" : cellHtml(found->second);
-    }
-    html += "</tr>\n";
-  }
-  return html + "</tbody></table></div>\n";
-}
-
-/// Each nested object and array of objects of `object` below `prefix`, as its own table.
-void sectionTables(const nlohmann::json& object, const std::string& prefix, std::string& html) {
-  for (auto it = object.begin(); it != object.end(); ++it) {
-    const std::string name = prefix.empty() ? it.key() : prefix + "." + it.key();
-    if (isArrayOfObjects(*it)) {
-      html += "<h3>" + htmlEscape(name) + "</h3>\n" + elementsTable(*it);
-    } else if (it->is_object() && !it->empty()) {
-      std::vector<std::pair<std::string, nlohmann::json>> rows;
-      for (auto member = it->begin(); member != it->end(); ++member)
-        if (isTableCell(*member)) rows.emplace_back(member.key(), *member);
-      if (!rows.empty()) html += "<h3>" + htmlEscape(name) + "</h3>\n" + nameValueTable(rows);
-      sectionTables(*it, name, html);
-    }
-  }
-}
-
-}  // namespace
 
 std::string unitOfName(const std::string& name) {
   for (const auto& [suffix, unit] : kUnitSuffixes)

@@ -316,9 +316,11 @@ TEST(ResultReport, ASweepPageTablesItsCasesAndLinksEachCaseReport) {
     "axes": [{"name": "button_z_m", "path": "targets.1.position.2"}],
     "rows": [
       {"id": "case-0001", "axes": {"button_z_m": "0.85"}, "status": "ok", "reason": "",
-       "exit_code": 0, "wall_s": 0.1, "values": {"discomfort": 1.5191392334270226e-07}},
+       "exit_code": 0, "wall_s": 0.1, "values": {"discomfort": 1.5191392334270226e-07,
+       "dof": 105, "mass_kg": 76.5}},
       {"id": "case-0002", "axes": {"button_z_m": "1.00"}, "status": "failed",
-       "reason": "out of <reach>", "exit_code": 1, "wall_s": 0.2, "values": {}}]})");
+       "reason": "out of <reach>", "exit_code": 1, "wall_s": 0.2,
+       "values": {"dof": 105, "mass_kg": 76.5}}]})");
   writeText(dir / "cases" / "case-0001" / "report.html", "<!DOCTYPE html>");
   writeText(dir / "cases" / "case-0001" / "summary.json", "{}");
   const std::string html = resultReportHtml(dir.string());
@@ -327,6 +329,10 @@ TEST(ResultReport, ASweepPageTablesItsCasesAndLinksEachCaseReport) {
   EXPECT_EQ(html.find("cases/case-0002/report.html"), std::string::npos);  // it has none
   EXPECT_NE(html.find("data-sort=\"1.5191392334270226e-07\">1.519e-07</td>"), std::string::npos);
   EXPECT_NE(html.find("out of &lt;reach&gt;"), std::string::npos);
+  // What every case has alike is said once, not given a column.
+  EXPECT_NE(html.find("The same in every case: dof 105, mass_kg 76.5 kg"), std::string::npos);
+  EXPECT_EQ(html.find("<th>dof"), std::string::npos);
+  EXPECT_NE(html.find("<th>discomfort</th>"), std::string::npos);
   EXPECT_NE(html.find("1 failed"), std::string::npos);
   // The cases' own files are theirs: the sweep page lists its own.
   EXPECT_EQ(html.find("href=\"cases/case-0001/summary.json\""), std::string::npos);
