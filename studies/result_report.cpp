@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -23,13 +22,17 @@ namespace fs = std::filesystem;
 const std::set<std::string> kSweepInternals = {"cases", "logs", "records", "scenarios"};
 constexpr size_t kListedFiles = 300;
 
-nlohmann::json readJsonFile(const fs::path& file) {
+/// The JSON object in `file`; throws std::runtime_error naming the file when it holds none.
+nlohmann::json readJsonObject(const fs::path& file) {
   const std::string text = readFileBytes(file.string());
+  nlohmann::json json;
   try {
-    return nlohmann::json::parse(text);
+    json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file.string() + ": not JSON: " + e.what());
   }
+  if (!json.is_object()) throw std::runtime_error(file.string() + ": not a JSON object");
+  return json;
 }
 
 bool isSweepFolder(const fs::path& dir) {
@@ -88,12 +91,12 @@ std::string folderOf(const std::string& file) {
 
 std::string figuresHtml(const fs::path& root, const std::vector<std::string>& plots) {
   std::string html;
-  std::string group = "\x01";
+  std::optional<std::string> group;  // the subfolder whose plots are being listed
   for (const std::string& plot : plots) {
     if (folderOf(plot) != group) {
-      if (group != "\x01") html += "</div>\n";
+      if (group) html += "</div>\n";
       group = folderOf(plot);
-      if (!group.empty()) html += "<h3>" + htmlEscape(group) + "/</h3>\n";
+      if (!group->empty()) html += "<h3>" + htmlEscape(*group) + "/</h3>\n";
       html += "<div class=\"plots\">\n";
     }
     const std::string mime = hasExtension(plot, ".svg") ? "image/svg+xml" : "image/png";
@@ -250,7 +253,7 @@ std::string page(const std::string& title, const std::string& body, const std::s
 }
 
 std::string resultPage(const fs::path& root, const std::string& name) {
-  const nlohmann::json summary = readJsonFile(root / "summary.json");
+  const nlohmann::json summary = readJsonObject(root / "summary.json");
   const std::vector<std::string> files = filesOf(root, false);
   const std::vector<std::string> plots = plotsOf(files);
   const MotionsHtml motions = motionsHtml(root);
@@ -269,17 +272,23 @@ std::string resultPage(const fs::path& root, const std::string& name) {
 }
 
 std::string sweepPage(const fs::path& root, const std::string& folder_name) {
-  const nlohmann::json sweep = readJsonFile(root / "sweep.json");
+  const nlohmann::json sweep = readJsonObject(root / "sweep.json");
   const std::vector<std::string> files = filesOf(root, true);
   const std::vector<std::string> plots = plotsOf(files);
-  const std::string name = sweep.value("name", folder_name);
-  std::string body = "<header>\n<h1>" + htmlEscape(name) + "</h1>\n<p class=\"meta\">sweep of " +
-                     std::to_string(sweep.value("cases", 0)) + " cases &middot; " +
-                     std::to_string(sweep.value("failed", 0)) + " failed</p>\n</header>\n<main>\n";
+  std::string name, body, table;
+  try {
+    name = sweep.value("name", folder_name);
+    body = "<header>\n<h1>" + htmlEscape(name) + "</h1>\n<p class=\"meta\">sweep of " +
+           std::to_string(sweep.value("cases", 0)) + " cases &middot; " +
+           std::to_string(sweep.value("failed", 0)) + " failed</p>\n</header>\n<main>\n";
+    table = sweepTableHtml(root, sweep);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error((root / "sweep.json").string() + ": not a sweep table: " + e.what());
+  }
   body +=
       "<section id=\"cases\"><h2>Cases <span class=\"unit\">(sweep.json; click a column to sort)"
       "</span></h2>\n" +
-      sweepTableHtml(root, sweep) + "</section>\n";
+      table + "</section>\n";
   if (!plots.empty())
     body += "<section id=\"plots\"><h2>Plots</h2>\n" + figuresHtml(root, plots) + "</section>\n";
   body += "<section id=\"files\"><h2>Files</h2>\n" + fileListHtml(root, files) +

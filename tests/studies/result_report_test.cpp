@@ -392,6 +392,21 @@ TEST(ReportCommand, AFolderThatIsNoResultIsRefusedAndABrokenSummaryNamed) {
   EXPECT_NE(broken.output.find((dir / "summary.json").string() + ": not JSON"), std::string::npos)
       << broken.output;
   EXPECT_FALSE(fs::exists(dir / "report.html"));
+  writeText(dir / "summary.json", "[1, 2]");
+  const auto list = dhsim::test::runDhsim("report " + dir.string());
+  EXPECT_EQ(list.exit_code, 1);
+  EXPECT_NE(list.output.find((dir / "summary.json").string() + ": not a JSON object"),
+            std::string::npos)
+      << list.output;
+  // A sweep table of the wrong shape is named, not a crash.
+  const fs::path sweep = freshDir("refused_sweep");
+  writeText(sweep / ".dhsim-sweep", "dhsim sweep s\n");
+  writeText(sweep / "sweep.json", R"({"name": "s", "axes": [3], "rows": []})");
+  const auto shape = dhsim::test::runDhsim("report " + sweep.string());
+  EXPECT_EQ(shape.exit_code, 1);
+  EXPECT_NE(shape.output.find((sweep / "sweep.json").string() + ": not a sweep table"),
+            std::string::npos)
+      << shape.output;
 }
 
 }  // namespace
