@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "engine/simulation/trajectory_io.h"
 #include "studies/report_html.h"
@@ -49,11 +50,18 @@ nlohmann::json clockMap(const engine::Trajectory& t, bool periodic) {
   return {{"period_s", periodic ? span : 0.0}, {"anim_s", {0.0, span}}, {"x", {t0, t0 + span}}};
 }
 
+/// The series in `file` when it is there with a line to draw (two rows or more).
+std::optional<engine::Trajectory> plottableSeries(const fs::path& file) {
+  if (!fs::is_regular_file(file)) return std::nullopt;
+  engine::Trajectory series = engine::readSto(file.string(), {});
+  if (series.numRows() < 2) return std::nullopt;
+  return series;
+}
+
 bool gaitPlot(const fs::path& folder, ReportMotion& m) {
-  const fs::path file = folder / "grf.sto";
-  if (!fs::is_regular_file(file)) return false;
-  const engine::Trajectory grf = engine::readSto(file.string(), {});
-  if (grf.numRows() < 2) return false;
+  const std::optional<engine::Trajectory> series = plottableSeries(folder / "grf.sto");
+  if (!series) return false;
+  const engine::Trajectory& grf = *series;
   const std::vector<CursorPanel> panels = nonEmpty({
       panelOf(grf, "vertical force (N)", {"foot_r/force_z_N", "foot_l/force_z_N"}),
       panelOf(grf, "fore-aft force (N)", {"foot_r/force_x_N", "foot_l/force_x_N"}),
@@ -66,10 +74,9 @@ bool gaitPlot(const fs::path& folder, ReportMotion& m) {
 }
 
 bool leverPlot(const fs::path& folder, ReportMotion& m) {
-  const fs::path file = folder / "hand_path.sto";
-  if (!fs::is_regular_file(file)) return false;
-  const engine::Trajectory path = engine::readSto(file.string(), {});
-  if (path.numRows() < 2) return false;
+  const std::optional<engine::Trajectory> series = plottableSeries(folder / "hand_path.sto");
+  if (!series) return false;
+  const engine::Trajectory& path = *series;
   // Each axis spans at least 10 cm: the hand's distance from the handle within the solver's
   // tolerance (0.1 mm) is drawn as the flat line it is.
   constexpr double kLeastSpan_m = 0.10;
@@ -85,22 +92,22 @@ bool leverPlot(const fs::path& folder, ReportMotion& m) {
   return true;
 }
 
-nlohmann::json readJsonOr(const fs::path& file, nlohmann::json fallback) {
+/// The JSON object in `file`; an empty one when it is absent, unreadable or not an object.
+nlohmann::json jsonObjectOrEmpty(const fs::path& file) {
   std::ifstream in(file);
-  if (!in) return fallback;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  return j.is_discarded() ? fallback : j;
+  if (!in) return nlohmann::json::object();
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() ? j : nlohmann::json::object();
 }
 
 bool marchPlot(const fs::path& folder, ReportMotion& m) {
-  const fs::path file = folder / "march.sto";
-  if (!fs::is_regular_file(file)) return false;
+  const std::optional<engine::Trajectory> series = plottableSeries(folder / "march.sto");
+  if (!series) return false;
+  const engine::Trajectory& march = *series;
   const nlohmann::json stretches =
-      readJsonOr(folder / "summary.json", {}).value("motion", nlohmann::json());
-  const engine::Trajectory march = engine::readSto(file.string(), {});
+      jsonObjectOrEmpty(folder / "summary.json").value("motion", nlohmann::json());
   const std::vector<double> distance_m = column(march, "distance_m");
-  if (march.numRows() < 2 || distance_m.empty() || !stretches.is_array() || stretches.empty())
-    return false;
+  if (distance_m.empty() || !stretches.is_array() || stretches.empty()) return false;
   std::vector<double> distance_km;
   for (const double d : distance_m) distance_km.push_back(d / 1000.0);
   const std::vector<CursorPanel> panels = nonEmpty({
@@ -131,10 +138,9 @@ bool marchPlot(const fs::path& folder, ReportMotion& m) {
 }
 
 bool simulationPlot(const fs::path& folder, ReportMotion& m) {
-  const fs::path file = folder / "forces.sto";
-  if (!fs::is_regular_file(file)) return false;
-  const engine::Trajectory forces = engine::readSto(file.string(), {});
-  if (forces.numRows() < 2) return false;
+  const std::optional<engine::Trajectory> series = plottableSeries(folder / "forces.sto");
+  if (!series) return false;
+  const engine::Trajectory& forces = *series;
   std::vector<std::string> vertical;  // grf/<contact group>/z, N (engine/simulation/simulator.h)
   for (const std::string& c : forces.columns())
     if (c.rfind("grf/", 0) == 0 && c.size() > 6 && c.compare(c.size() - 2, 2, "/z") == 0)

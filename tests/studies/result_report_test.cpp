@@ -218,6 +218,11 @@ TEST(ResultReport, AMarchsCursorCrossesEachStretchWhileItsGaitIsShown) {
   const auto old = findReportMotions(dir.string());
   ASSERT_EQ(old.size(), 1u);
   EXPECT_TRUE(old.front().plot.is_null());
+  // Nor with a summary that is not an object.
+  writeText(dir / "summary.json", "[1, 2]");
+  const auto odd = findReportMotions(dir.string());
+  ASSERT_EQ(odd.size(), 1u);
+  EXPECT_TRUE(odd.front().plot.is_null());
 }
 
 TEST(ResultReport, ASimulationsCursorFollowsItsClockOverTheGroundReactions) {

@@ -68,6 +68,25 @@ function canvasPixels(page, selector) {
   }, BACKGROUND);
 }
 
+/** Each of `plots` (files relative to the folder) is a figure of the page whose image decoded. */
+async function assertPlotsShown(page, plots) {
+  for (const plot of plots) {
+    const width = await page
+      .locator(`figure[data-file="${plot}"] img`)
+      .evaluate((img) => (img.complete ? img.naturalWidth : 0));
+    assert.ok(width > 0, `${plot} is not shown`);
+  }
+}
+
+/** The page is no wider than its window. */
+async function assertNoSidewaysScroll(page) {
+  const { scroll, inner } = await page.evaluate(() => ({
+    scroll: document.documentElement.scrollWidth,
+    inner: window.innerWidth,
+  }));
+  assert.ok(scroll <= inner, `${scroll} px of page in a ${inner} px window`);
+}
+
 describe('the report of a gait', { skip: !GAIT && 'DHSIM_REPORT_GAIT is not set' }, () => {
   let browser;
   let report;
@@ -138,21 +157,12 @@ describe('the report of a gait', { skip: !GAIT && 'DHSIM_REPORT_GAIT is not set'
   test('every plot of the folder is on the page, decoded', async () => {
     const plots = expectedPlots(GAIT);
     assert.ok(plots.length >= 5, `plots: ${plots}`);
-    for (const plot of plots) {
-      const width = await report.page
-        .locator(`figure[data-file="${plot}"] img`)
-        .evaluate((img) => (img.complete ? img.naturalWidth : 0));
-      assert.ok(width > 0, `${plot} is not shown`);
-    }
+    await assertPlotsShown(report.page, plots);
     assert.equal(await report.page.locator('figure').count(), plots.length);
   });
 
   test('fits a laptop screen without scrolling sideways', async () => {
-    const { scroll, inner } = await report.page.evaluate(() => ({
-      scroll: document.documentElement.scrollWidth,
-      inner: window.innerWidth,
-    }));
-    assert.ok(scroll <= inner, `${scroll} px of page in a ${inner} px window`);
+    await assertNoSidewaysScroll(report.page);
   });
 });
 
@@ -171,17 +181,8 @@ describe('the report of a sweep', { skip: !SWEEP && 'DHSIM_REPORT_SWEEP is not s
     assert.deepEqual(report.remote, []);
     const plots = expectedPlots(join(SWEEP, 'plots')).map((p) => `plots/${p}`);
     assert.ok(plots.length > 0);
-    for (const plot of plots) {
-      const width = await report.page
-        .locator(`figure[data-file="${plot}"] img`)
-        .evaluate((img) => (img.complete ? img.naturalWidth : 0));
-      assert.ok(width > 0, `${plot} is not shown`);
-    }
-    const { scroll, inner } = await report.page.evaluate(() => ({
-      scroll: document.documentElement.scrollWidth,
-      inner: window.innerWidth,
-    }));
-    assert.ok(scroll <= inner, `${scroll} px of page in a ${inner} px window`);
+    await assertPlotsShown(report.page, plots);
+    await assertNoSidewaysScroll(report.page);
   });
 
   test('a click on a column sorts the cases by it, a second click the other way', async () => {
