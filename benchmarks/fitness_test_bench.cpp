@@ -10,10 +10,10 @@
 #include <map>
 #include <string>
 
-#include "studies/fitness_test_command.h"
-#include "studies/gait_library.h"
-#include "studies/plank_event.h"
-#include "studies/two_mile_run_event.h"
+#include "studies/fitness_test/fitness_test_command.h"
+#include "studies/gait/gait_library.h"
+#include "studies/fitness_test/plank_event.h"
+#include "studies/fitness_test/two_mile_run_event.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include "benchmarks/timed_nlp.h"
 #include "engine/optimal_control/collocation.h"
 #include "engine/optimal_control/ipopt_solver.h"
-#include "studies/gait_problem.h"
+#include "studies/gait/gait_problem.h"
 
 namespace {
 

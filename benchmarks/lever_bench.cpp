@@ -19,8 +19,8 @@
 #include "benchmarks/timed_nlp.h"
 #include "engine/optimal_control/collocation.h"
 #include "engine/optimal_control/ipopt_solver.h"
-#include "studies/lever_results.h"
-#include "studies/lever_scenario.h"
+#include "studies/lever/lever_results.h"
+#include "studies/lever/lever_scenario.h"
 
 namespace {
 

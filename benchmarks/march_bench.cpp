@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "studies/gait_library.h"
-#include "studies/march_scenario.h"
-#include "studies/march_study.h"
+#include "studies/gait/gait_library.h"
+#include "studies/march/march_scenario.h"
+#include "studies/march/march_study.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include "engine/posture/posture_prediction.h"
 #include "models/avatar_scaling.h"
-#include "studies/ergonomics_scenario.h"
-#include "studies/zone_differentiation.h"
+#include "studies/ergonomics/ergonomics_scenario.h"
+#include "studies/ergonomics/zone_differentiation.h"
 
 namespace {
 

@@ -31,14 +31,14 @@ set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI REQUIRED COMPONENTS CXX)           # MPI::MPI_CXX, MPIEXEC_EXECUTABLE
 
 # Node.js and npm (Debian's nodejs; npm from the npm registry): the report page's script is built
-# from studies/report_viewer/ with three.js and esbuild at the versions its package-lock.json pins,
-# and compiled into dhsim (studies/report_viewer_assets.h).
+# from studies/report/report_viewer/ with three.js and esbuild at the versions its package-lock.json pins,
+# and compiled into dhsim (studies/report/report_viewer_assets.h).
 find_program(DHSIM_NPM npm REQUIRED)
 find_program(DHSIM_NODE node REQUIRED)
 execute_process(COMMAND ${DHSIM_NODE} --version OUTPUT_VARIABLE DHSIM_NODE_VERSION
   OUTPUT_STRIP_TRAILING_WHITESPACE)
 string(REGEX REPLACE "^v" "" DHSIM_NODE_VERSION "${DHSIM_NODE_VERSION}")
-# eslint 10 and playwright-core 1.66 (studies/report_viewer/package.json) need Node.js 20.19.
+# eslint 10 and playwright-core 1.66 (studies/report/report_viewer/package.json) need Node.js 20.19.
 if(DHSIM_NODE_VERSION VERSION_LESS 20.19)
   message(FATAL_ERROR "Node.js ${DHSIM_NODE_VERSION} at ${DHSIM_NODE}: the report viewer needs "
     "20.19 or newer (Debian 12's own nodejs is 18; NodeSource's nodejs 20 is what dhsim is "

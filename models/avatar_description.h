@@ -22,7 +22,7 @@
 //   points:
 //     - {name, frame, position: [x,y,z]}                    # in the frame
 // Vectors are in the frame's own coordinates. Stiffness is N m/rad (revolute) or N/m (prismatic).
-// Every number has a documented range (avatarFileRanges(), listed in studies/input_ranges.md).
+// Every number has a documented range (avatarFileRanges(), listed in docs/input-ranges.md).
 
 #include <Eigen/Core>
 #include <optional>

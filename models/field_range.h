@@ -2,7 +2,7 @@
 // The documented physical range of every numeric input dhsim reads: each field of each file format
 // and each command-line flag. Readers check every number against its format's table as they read
 // it, before any work or allocation that depends on it; `dhsim ranges --markdown` prints the
-// tables (studies/input_ranges.md is that output, kept equal to it by a test).
+// tables (docs/input-ranges.md is that output, kept equal to it by a test).
 
 #include <string>
 #include <vector>

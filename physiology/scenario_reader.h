@@ -27,7 +27,7 @@
 //     trunk, shoulder/clavicle, elbow, wrist/hand).
 //     See MotionReference; `dhsim physiology` reads the file.
 // Field names carry their units; see the Person, Environment and DemandSample structs. Every number
-// has a documented range (physiologyScenarioRanges(), listed in studies/input_ranges.md).
+// has a documented range (physiologyScenarioRanges(), listed in docs/input-ranges.md).
 
 #include <yaml-cpp/yaml.h>
 

@@ -16,7 +16,7 @@ packages=(
   # collocation KKT, Ipopt's linear algebra took 2.2x less time (0.42 -> 0.19 s per iteration).
   libopenblas0-serial
   # report.html: Node.js builds its viewer (npm fetches three.js and esbuild at the versions
-  # studies/report_viewer/package-lock.json pins); the tests open the pages in headless Chromium.
+  # studies/report/report_viewer/package-lock.json pins); the tests open the pages in headless Chromium.
   nodejs chromium
 )
 if [ "${1:-}" = "--sanitizers" ]; then

@@ -1,6 +1,6 @@
 # Level walking on hard ground with a 30 kg framed backpack: the 50th-percentile male at 1.34 m/s.
 # The gait is predicted: nothing but the speed and the periodicity of the stride is imposed.
-# Format: studies/gait_scenario.h.
+# Format: studies/gait/gait_scenario.h.
 name: loaded-walk
 avatar: {sex: male, percentile: 50}
 speed: 1.34

@@ -1,6 +1,6 @@
 # Level walking on hard ground: the 50th-percentile male at 1.34 m/s (3 mi/h, the usual reference
 # walking speed), no load. The gait is predicted: nothing but the speed and the periodicity of the
-# stride is imposed. Format: studies/gait_scenario.h.
+# stride is imposed. Format: studies/gait/gait_scenario.h.
 name: walk
 avatar: {sex: male, percentile: 50}
 speed: 1.34

@@ -10,14 +10,14 @@
 #include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
 #include "physiology/scenario_reader.h"
-#include "studies/command_line.h"
-#include "studies/ergonomics_scenario.h"
-#include "studies/fitness_test_scenario.h"
-#include "studies/gait_scenario.h"
-#include "studies/lever_scenario.h"
-#include "studies/march_scenario.h"
-#include "studies/simulation_scenario.h"
-#include "studies/sweep_file.h"
+#include "studies/cli/command_line.h"
+#include "studies/ergonomics/ergonomics_scenario.h"
+#include "studies/fitness_test/fitness_test_scenario.h"
+#include "studies/gait/gait_scenario.h"
+#include "studies/lever/lever_scenario.h"
+#include "studies/march/march_scenario.h"
+#include "studies/simulate/simulation_scenario.h"
+#include "studies/sweep/sweep_file.h"
 
 namespace dhsim::fuzz {
 namespace {

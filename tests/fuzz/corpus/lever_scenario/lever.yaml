@@ -1,7 +1,7 @@
 # The lever pull in a vehicle cab (the published Santos example): a seated person, pelvis fixed to
 # the seat, holds the steering wheel with the left hand while the right hand pulls a transmission
 # lever down a straight line in 2 s against a constant 5 N resistance; the motion minimizes the
-# metabolic energy within joint limits and dynamic strength. Format: studies/lever_scenario.h.
+# metabolic energy within joint limits and dynamic strength. Format: studies/lever/lever_scenario.h.
 name: lever
 avatar: {sex: male, percentile: 50}
 seat:

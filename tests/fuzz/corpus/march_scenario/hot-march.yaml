@@ -2,7 +2,7 @@
 # level, hard ground, drinking 0.25 L every 30 min, no rests. The person is the physiology
 # model's default (a 25-year-old man of average fitness), 50th-percentile body. The gait is
 # predicted for the person and the load and solved again as fatigue lowers their strength.
-# Format: studies/march_scenario.h.
+# Format: studies/march/march_scenario.h.
 name: hot-march
 person: {sex: male, percentile: 50, age_years: 25, fitness: average}
 load: {mass: 30, placement: backpack}

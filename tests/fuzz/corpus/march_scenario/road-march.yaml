@@ -3,7 +3,7 @@
 # their VO2max, the intensity soldiers self-select on long loaded marches (about 40-50 %, Knapik
 # et al. 2004, Mil Med 169:45). A 10-minute rest with the load off after every 50 minutes of
 # walking (US Army FM 21-18, Foot Marches), and a drink of 0.25 L every 20 minutes.
-# Format: studies/march_scenario.h.
+# Format: studies/march/march_scenario.h.
 name: road-march
 person: {sex: male, percentile: 50, age_years: 25, fitness: average}
 load: {mass: 15.9, placement: backpack}

@@ -1,0 +1,240 @@
+#include "studies/ergonomics/ergonomics_scenario.h"
+
+#include <filesystem>
+
+#include "models/avatar_scaling.h"
+#include "models/yaml_reader.h"
+#include "studies/common/input_ranges.h"
+
+namespace dhsim::studies {
+namespace {
+
+using Reader = models::YamlReader<ScenarioError>;
+constexpr double kDegToRad = M_PI / 180.0;
+
+std::vector<std::string> readNames(const Reader& r, const YAML::Node& node,
+                                   const std::string& field) {
+  if (!node.IsSequence()) r.fail(field, "expected a list of names");
+  std::vector<std::string> out;
+  for (size_t i = 0; i < node.size(); ++i) out.push_back(r.text(node[i], Reader::index(field, i)));
+  return out;
+}
+
+}  // namespace
+
+engine::MeasureWeights measureWeights(const std::string& measure, const std::string& field) {
+  if (measure == "discomfort") return {0.0, 1.0, 0.0, 0.0};
+  if (measure == "displacement") return {1.0, 0.0, 0.0, 0.0};
+  if (measure == "effort") return {0.0, 0.0, 1.0, 0.0};
+  if (measure == "potential") return {0.0, 0.0, 0.0, 1.0};
+  throw std::invalid_argument(field + " = '" + measure +
+                              "': expected discomfort, displacement, effort or potential");
+}
+
+ErgonomicsScenario loadErgonomicsScenario(const std::string& path_or_name) {
+  const std::string builtin = builtinScenarioPath(path_or_name);
+  const std::string path = builtin.empty() ? path_or_name : builtin;
+  Reader r(path, &ergonomicsScenarioRanges());
+  const YAML::Node root = loadScenarioYaml(path, "cab, cab-reach, lever-grasp");
+  r.checkKeys(root, "",
+              {"name", "avatar", "seated", "seat", "locked", "targets", "directions", "measure",
+               "weights", "floor", "obstacles", "reach", "grasp"});
+  ErgonomicsScenario sc;
+  sc.source = path;
+  sc.name =
+      root["name"] ? r.text(root["name"], "name") : std::filesystem::path(path).stem().string();
+  sc.avatar = readAvatarChoice(path, root["avatar"]);
+  if (root["seated"]) sc.seated = r.boolean(root["seated"], "seated");
+  if (YAML::Node seat = root["seat"]) {
+    r.checkKeys(seat, "seat",
+                {"hip_point", "pelvis_tilt", "hip_flexion", "knee_flexion", "ankle_dorsiflexion"});
+    if (seat["hip_point"]) sc.seat.hip_point_G_m = r.vector3(seat["hip_point"], "seat.hip_point");
+    if (seat["pelvis_tilt"])
+      sc.seat.pelvis_tilt_deg = r.number(seat["pelvis_tilt"], "seat.pelvis_tilt");
+    if (seat["hip_flexion"])
+      sc.seat.hip_flexion_deg = r.number(seat["hip_flexion"], "seat.hip_flexion");
+    if (seat["knee_flexion"])
+      sc.seat.knee_flexion_deg = r.number(seat["knee_flexion"], "seat.knee_flexion");
+    if (seat["ankle_dorsiflexion"])
+      sc.seat.ankle_dorsiflexion_deg =
+          r.number(seat["ankle_dorsiflexion"], "seat.ankle_dorsiflexion");
+  }
+  if (YAML::Node locked = root["locked"]) {
+    if (!locked.IsMap()) r.fail("locked", "expected a mapping DOF: value");
+    for (const auto& item : locked) {
+      const std::string dof = r.key(item.first, "locked");
+      sc.locked[dof] = r.number(item.second, "locked." + dof, false, "locked.*");
+    }
+  }
+  if (YAML::Node targets = root["targets"]) {
+    if (!targets.IsSequence()) r.fail("targets", "expected a list");
+    for (size_t i = 0; i < targets.size(); ++i) {
+      const std::string f = Reader::index("targets", i);
+      r.checkKeys(targets[i], f, {"point", "position"});
+      sc.targets.push_back({r.text(r.child(targets[i], f, "point", true), f + ".point"),
+                            r.vector3(r.child(targets[i], f, "position", true), f + ".position")});
+    }
+  }
+  if (YAML::Node dirs = root["directions"]) {
+    if (!dirs.IsSequence()) r.fail("directions", "expected a list");
+    for (size_t i = 0; i < dirs.size(); ++i) {
+      const std::string f = Reader::index("directions", i);
+      r.checkKeys(dirs[i], f, {"point", "axis", "direction", "tolerance"});
+      engine::DirectionTarget d;
+      d.point = r.text(r.child(dirs[i], f, "point", true), f + ".point");
+      d.axis_F = r.vector3(r.child(dirs[i], f, "axis", true), f + ".axis");
+      d.direction_G = r.vector3(r.child(dirs[i], f, "direction", true), f + ".direction");
+      if (dirs[i]["tolerance"])
+        d.tolerance_rad = r.positive(dirs[i]["tolerance"], f + ".tolerance") * kDegToRad;
+      sc.directions.push_back(d);
+    }
+  }
+  if (root["measure"] && root["weights"]) r.fail("weights", "give either measure or weights");
+  if (root["measure"]) {
+    try {
+      sc.weights = measureWeights(r.text(root["measure"], "measure"), "measure");
+    } catch (const std::invalid_argument& e) {
+      r.fail("measure", e.what());
+    }
+  }
+  if (YAML::Node w = root["weights"]) {
+    r.checkKeys(w, "weights", {"discomfort", "displacement", "effort", "potential"});
+    sc.weights = {0.0, 0.0, 0.0, 0.0};
+    if (w["displacement"])
+      sc.weights.displacement = r.number(w["displacement"], "weights.displacement");
+    if (w["discomfort"]) sc.weights.discomfort = r.number(w["discomfort"], "weights.discomfort");
+    if (w["effort"]) sc.weights.effort = r.number(w["effort"], "weights.effort");
+    if (w["potential"]) sc.weights.potential = r.number(w["potential"], "weights.potential");
+  }
+  if (YAML::Node floor = root["floor"]) {
+    r.checkKeys(floor, "floor", {"z", "points"});
+    if (floor["z"]) sc.floor_z_m = r.number(floor["z"], "floor.z");
+    if (floor["points"]) sc.above_floor = readNames(r, floor["points"], "floor.points");
+  }
+  if (YAML::Node obstacles = root["obstacles"]) {
+    if (!obstacles.IsSequence()) r.fail("obstacles", "expected a list");
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+      const std::string f = Reader::index("obstacles", i);
+      r.checkKeys(obstacles[i], f, {"name", "lower", "upper", "points"});
+      engine::ObstacleBox b;
+      b.name = obstacles[i]["name"] ? r.text(obstacles[i]["name"], f + ".name") : f;
+      b.lower_G_m = r.vector3(r.child(obstacles[i], f, "lower", true), f + ".lower");
+      b.upper_G_m = r.vector3(r.child(obstacles[i], f, "upper", true), f + ".upper");
+      if (!((b.upper_G_m - b.lower_G_m).array() > 0.0).all())
+        r.fail(f, "empty or inverted box: every lower corner coordinate must be below upper");
+      b.points = readNames(r, r.child(obstacles[i], f, "points", true), f + ".points");
+      sc.obstacles.push_back(b);
+    }
+  }
+  if (YAML::Node reach = root["reach"]) {
+    r.checkKeys(reach, "reach", {"point", "lower", "upper", "resolution", "measures", "threads"});
+    ReachSpec spec;
+    spec.point = r.text(r.child(reach, "reach", "point", true), "reach.point");
+    spec.lower_G_m = r.vector3(r.child(reach, "reach", "lower", true), "reach.lower");
+    spec.upper_G_m = r.vector3(r.child(reach, "reach", "upper", true), "reach.upper");
+    const YAML::Node res = r.child(reach, "reach", "resolution", true);
+    if (!res.IsSequence() || res.size() != 3) r.fail("reach.resolution", "expected [nx, ny, nz]");
+    for (int a = 0; a < 3; ++a) {
+      spec.resolution[a] = r.integer(res[a], Reader::index("reach.resolution", a));
+    }
+    const long points =
+        static_cast<long>(spec.resolution[0]) * spec.resolution[1] * spec.resolution[2];
+    if (points > kMaxZonePoints)
+      r.fail("reach.resolution", "makes " + std::to_string(points) + " grid points, more than " +
+                                     std::to_string(kMaxZonePoints));
+    for (int a = 0; a < 3; ++a) {
+      const bool flat = spec.resolution[a] == 1;
+      if (!(spec.upper_G_m[a] > spec.lower_G_m[a]) &&
+          !(flat && spec.upper_G_m[a] == spec.lower_G_m[a]))
+        r.fail("reach", "empty or inverted box along axis " + std::string(1, "xyz"[a]) +
+                            ": lower " + Reader::format(spec.lower_G_m[a]) + ", upper " +
+                            Reader::format(spec.upper_G_m[a]));
+    }
+    if (reach["measures"]) {
+      spec.measures = readNames(r, reach["measures"], "reach.measures");
+      for (size_t i = 0; i < spec.measures.size(); ++i) {
+        try {
+          measureWeights(spec.measures[i], "reach.measures");
+        } catch (const std::invalid_argument& e) {
+          r.fail(Reader::index("reach.measures", i), e.what());
+        }
+      }
+    }
+    if (reach["threads"]) {
+      spec.threads = r.integer(reach["threads"], "reach.threads");
+    }
+    sc.reach = spec;
+  }
+  if (YAML::Node grasp = root["grasp"]) {
+    r.checkKeys(grasp, "grasp", {"contacts", "threshold"});
+    GraspSpec spec;
+    const YAML::Node contacts = r.child(grasp, "grasp", "contacts", true);
+    if (!contacts.IsSequence() || contacts.size() == 0)
+      r.fail("grasp.contacts", "expected a non-empty list");
+    for (size_t i = 0; i < contacts.size(); ++i) {
+      const std::string f = Reader::index("grasp.contacts", i);
+      r.checkKeys(contacts[i], f, {"point", "force"});
+      spec.contacts.push_back({r.text(r.child(contacts[i], f, "point", true), f + ".point"),
+                               r.vector3(r.child(contacts[i], f, "force", true), f + ".force")});
+    }
+    if (grasp["threshold"]) spec.threshold_pct = r.positive(grasp["threshold"], "grasp.threshold");
+    sc.grasp = spec;
+  }
+  return sc;
+}
+
+engine::PostureProblem operatorProblem(const models::AvatarModel& model, bool seated,
+                                       const SeatSpec& seat,
+                                       const std::map<std::string, double>& locked) {
+  engine::PostureProblem p;
+  std::map<std::string, double> seat_deg;
+  if (seated) {
+    seat_deg = {{"pelvis_tilt", seat.pelvis_tilt_deg},
+                {"hip_flexion_r", seat.hip_flexion_deg},
+                {"hip_flexion_l", seat.hip_flexion_deg},
+                {"knee_flexion_r", seat.knee_flexion_deg},
+                {"knee_flexion_l", seat.knee_flexion_deg},
+                {"ankle_dorsiflexion_r", seat.ankle_dorsiflexion_deg},
+                {"ankle_dorsiflexion_l", seat.ankle_dorsiflexion_deg}};
+  }
+  for (int k = 0; k < model.numDofs(); ++k) {
+    const models::DhFrame& f = model.dof(k);
+    const std::string& branch = model.branches()[f.branch].name;
+    if (branch != "global" && branch.rfind("leg_", 0) != 0) continue;
+    double value = f.neutral;
+    if (seated) {
+      if (f.name == "pelvis_tx") value = seat.hip_point_G_m.x();
+      if (f.name == "pelvis_ty") value = seat.hip_point_G_m.y();
+      if (f.name == "pelvis_tz") value = seat.hip_point_G_m.z();
+      if (auto it = seat_deg.find(f.name); it != seat_deg.end()) value = it->second * kDegToRad;
+    }
+    if (value < f.lower || value > f.upper) {
+      throw std::invalid_argument("seat: " + f.name + " = " + std::to_string(value) +
+                                  " lies outside its limits [" + std::to_string(f.lower) + ", " +
+                                  std::to_string(f.upper) + "]");
+    }
+    p.locked_dofs[f.name] = value;
+  }
+  for (const auto& [name, value] : locked) {
+    const int frame = model.findFrame(name);
+    if (frame < 0 || model.frames()[frame].dof < 0)
+      throw std::invalid_argument("locked." + name + ": unknown DOF of " + model.source());
+    const bool revolute = model.frames()[frame].type == models::JointType::Revolute;
+    p.locked_dofs[name] = revolute ? value * kDegToRad : value;
+  }
+  return p;
+}
+
+engine::PostureProblem scenarioProblem(const models::AvatarModel& model,
+                                       const ErgonomicsScenario& sc) {
+  engine::PostureProblem p = operatorProblem(model, sc.seated, sc.seat, sc.locked);
+  p.targets = sc.targets;
+  p.directions = sc.directions;
+  p.above_floor = sc.above_floor;
+  p.floor_z_m = sc.floor_z_m;
+  p.obstacles = sc.obstacles;
+  p.weights = sc.weights;
+  return p;
+}
+
+}  // namespace dhsim::studies

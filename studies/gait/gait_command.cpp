@@ -1,0 +1,187 @@
+#include "studies/gait/gait_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+
+#include "engine/optimal_control/collocation.h"
+#include "engine/simulation/gltf_export.h"
+#include "engine/simulation/trajectory_io.h"
+#include "models/avatar_description.h"
+#include "studies/common/body_flags.h"
+#include "studies/gait/gait_analysis.h"
+#include "studies/gait/gait_plots.h"
+#include "studies/gait/gait_problem.h"
+#include "studies/gait/gait_scenario.h"
+#include "studies/gait/gait_verification.h"
+#include "studies/common/input_ranges.h"
+#include "studies/common/motion_measures.h"
+#include "studies/common/result_folder.h"
+#include "studies/common/scenario_fields.h"
+
+namespace dhsim::studies {
+namespace {
+
+/// The scenario with the command line's overrides, each checked and named by its flag.
+GaitScenario scenarioOf(const GaitCommandOptions& o) {
+  GaitScenario sc = loadGaitScenario(o.scenario);
+  const models::FieldRanges& ranges = gaitScenarioRanges();
+  auto flag = [&](const char* name, const char* field, double value) {
+    const std::string violation = ranges.violation(field, value);
+    if (!violation.empty()) throw std::invalid_argument(std::string(name) + " " + violation);
+    if (std::string(field) == "speed" && !(value > 0.0))
+      throw std::invalid_argument(std::string(name) + " " + ScenarioReader::format(value) +
+                                  ": must be positive");
+    return value;
+  };
+  if (o.speed_m_s) sc.speed_m_s = flag("--speed", "speed", *o.speed_m_s);
+  if (o.load_kg) sc.load_kg = flag("--load", "load.mass", *o.load_kg);
+  if (o.grade_pct) sc.grade_pct = flag("--grade", "grade", *o.grade_pct);
+  if (o.terrain) {
+    sc.contact = terrainContact(*o.terrain);  // throws std::invalid_argument naming it
+    sc.terrain = *o.terrain;
+  }
+  if (o.percentile || o.sex || o.stature_m || o.mass_kg) {
+    sc.avatar.body =
+        bodyFromFlags(sc.avatar.body.value_or(models::presetBody(models::Sex::Male, 50)), o.sex,
+                      o.percentile, o.stature_m, o.mass_kg);
+  }
+  checkGaitScenario(sc, "");
+  return sc;
+}
+
+}  // namespace
+
+int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream& err) {
+  std::optional<GaitSetup> setup;
+  try {
+    if (o.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
+    setup.emplace(buildGait(scenarioOf(o)));
+  } catch (const ScenarioError& e) {
+    err << "dhsim gait: error: " << e.what() << "\n";
+    return 2;
+  } catch (const models::AvatarFileError& e) {
+    err << "dhsim gait: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    err << "dhsim gait: error: " << e.what() << "\n";
+    return 2;
+  }
+  const GaitScenario& sc = setup->scenario;
+
+  std::optional<ResultFolder> result_folder;
+  if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim gait", err)) return code;
+  ResultFolder& folder = *result_folder;
+  if (o.report) folder.writeReportOnCommit(err);
+  nlohmann::json summary;
+  try {
+    std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
+                               std::filesystem::copy_options::overwrite_existing);
+    summary["scenario"] = sc.name;
+    summary["speed_m_s"] = sc.speed_m_s;
+    summary["load_kg"] = sc.load_kg;
+    summary["load_placement"] = sc.load_placement;
+    summary["grade_pct"] = sc.grade_pct;
+    summary["terrain"] = sc.terrain;
+    summary["model"] = sc.model;
+    summary["body_mass_kg"] = setup->body_mass_kg;
+    summary["stature_m"] = setup->avatar->model().body().stature_m;
+    summary["free_dofs"] = setup->problem.free_dofs.size();
+    summary["intervals"] = sc.intervals;
+    summary["half_stride"] = sc.half_stride;
+    summary["residual_actuators"] = sc.residual_actuators;
+
+    engine::CollocationOptions options = gaitSolverOptions(sc);
+    if (!o.quiet) {
+      err << "dhsim gait: " << setup->problem.free_dofs.size() << " free DOFs, " << sc.intervals
+          << " Hermite-Simpson intervals over " << (sc.half_stride ? "half a" : "a whole")
+          << " stride, " << sc.speed_m_s << " m/s, " << sc.load_kg << " kg load, grade "
+          << sc.grade_pct << "%, terrain " << sc.terrain << "\n";
+      options.ipopt.progress = [&err](int iteration, double objective, double infeasibility) {
+        char line[128];
+        std::snprintf(line, sizeof line,
+                      "gait: iteration %4d  objective %12.6g  infeasibility %9.3e\n", iteration,
+                      objective, infeasibility);
+        err << line << std::flush;
+        return true;
+      };
+    }
+    const GaitSolve solve = solveGait(*setup, options, [&](const std::string& stage) {
+      if (o.quiet) return;
+      if (stage == "sagittal guess")
+        err << "dhsim gait: the sagittal model first, for the initial guess\n";
+      else if (stage == "arms-held guess")
+        err << "dhsim gait: the gait with the arms held first, for the initial guess\n";
+      else
+        err << "dhsim gait: the gait\n";
+    });
+    const engine::OcpSolution& solution = solve.solution;
+    summary["guess"] = solve.guess;
+    if (solve.guess_iterations > 0) {
+      summary["guess_solve"] = {{"ipopt_status", solve.guess_status},
+                                {"iterations", solve.guess_iterations},
+                                {"solve_time_s", solve.guess_s}};
+    }
+    summary["ipopt_status"] = solution.status;
+    summary["iterations"] = solution.iterations;
+    summary["solve_time_s"] = solution.wall_s;
+    summary["objective"] = solution.objective;
+    summary["goals"] = solution.goals;
+    summary["max_constraint_violation"] = solution.max_constraint_violation;
+    if (!solution.success) {
+      summary["status"] = "failed";
+      summary["message"] = solution.message;
+      folder.commitFailure(summary);
+      err << "dhsim gait: failed: " << solution.message << "\n";
+      out << summary.dump(2) << "\n";
+      return 1;
+    }
+    summary["status"] = "solved";
+
+    const engine::Trajectory stride = wholeStride(*setup, solution.trajectory);
+    const engine::Trajectory reactions = groundReactions(*setup, stride);
+    const GaitMeasures measures = measureGait(*setup, stride, reactions);
+    summary.update(gaitMeasuresJson(measures));
+    const auto angular = engine::angularColumns(setup->avatar->model());
+    engine::writeSto(stride, folder.path("solution.sto"), angular, "gait solution",
+                     {{"speed_m_s", std::to_string(sc.speed_m_s)}});
+    engine::writeSto(reactions, folder.path("grf.sto"), angular, "gait ground reactions");
+    engine::writeSto(metabolicRate(setup->problem, stride), folder.path("metabolic.sto"), angular,
+                     "gait metabolic rate");
+    if (!o.quiet) err << "dhsim gait: replaying three strides in the forward simulator\n";
+    GaitVerificationOptions replay;
+    replay.strides = sc.verification_strides;
+    replay.feedback_frequency_hz = sc.verification_frequency_hz;
+    replay.feedback_damping_ratio = sc.verification_damping_ratio;
+    double reported_s = 0.0;
+    if (!o.quiet) {
+      replay.progress = [&](double t) {
+        if (t < reported_s + 0.25 * stride.duration_s()) return;
+        reported_s = t;
+        char line[96];
+        std::snprintf(line, sizeof line, "gait replay: t = %.3f s of %.3f s\n", t,
+                      replay.strides * stride.duration_s());
+        err << line << std::flush;
+      };
+    }
+    const GaitVerification verification = verifyGait(*setup, stride, replay);
+    summary["verification"] = gaitVerificationJson(verification);
+
+    folder.writeJson("verification.json", gaitVerificationJson(verification));
+    engine::exportMotionGlb(*setup->avatar,
+                            fullPostures(*setup, repeatedStrides(stride, sc.verification_strides)),
+                            folder.path("motion.glb"));
+    writeGaitPlots(folder, "", *setup, stride, reactions);
+    folder.writeJson("summary.json", summary);
+    folder.commit();
+    out << summary.dump(2) << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    return sealFailedRun(folder, summary, e.what(), "dhsim gait", err);
+  }
+}
+
+}  // namespace dhsim::studies

@@ -1,0 +1,200 @@
+#include "studies/lever/lever_command.h"
+
+#include <Simbody.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "engine/optimal_control/collocation.h"
+#include "engine/simulation/gltf_export.h"
+#include "engine/simulation/trajectory_io.h"
+#include "models/avatar_description.h"
+#include "studies/lever/lever_results.h"
+#include "studies/lever/lever_scenario.h"
+#include "studies/common/result_folder.h"
+#include "studies/common/solution_verification.h"
+#include "studies/common/time_series_plot.h"
+
+namespace dhsim::studies {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+/// Largest IK miss that still counts as reaching a target, m.
+constexpr double kReachSlack_m = 0.02;
+
+std::vector<double> columnOf(const engine::Trajectory& t, const std::string& name, double scale) {
+  const int c = t.findColumn(name);
+  std::vector<double> out;
+  for (int i = 0; i < t.numRows(); ++i) out.push_back(scale * t.value(i, c));
+  return out;
+}
+
+void writePlots(ResultFolder& folder, const engine::Trajectory& t,
+                const std::vector<std::string>& free_dofs) {
+  std::vector<std::string> torso, arm;
+  for (const std::string& dof : free_dofs) {
+    if (dof.rfind("spine", 0) == 0) torso.push_back(dof);
+    if (dof.size() > 2 && dof.substr(dof.size() - 2) == "_r") arm.push_back(dof);
+  }
+  struct Plot {
+    std::string file, title, y_label, kind;
+    const std::vector<std::string>* dofs;
+    double scale;
+  };
+  const std::vector<Plot> plots = {
+      {"torso_angles.png", "Torso joint angles", "angle (deg)", "q/", &torso, kRadToDeg},
+      {"torso_torques.png", "Torso joint torques", "torque (N m)", "tau/", &torso, 1.0},
+      {"right_arm_angles.png", "Right arm joint angles", "angle (deg)", "q/", &arm, kRadToDeg},
+      {"right_arm_torques.png", "Right arm joint torques", "torque (N m)", "tau/", &arm, 1.0},
+  };
+  for (const Plot& p : plots) {
+    if (p.dofs->empty()) continue;
+    std::vector<std::vector<double>> ys;
+    for (const std::string& dof : *p.dofs) ys.push_back(columnOf(t, p.kind + dof, p.scale));
+    plotTimeSeries(folder.path(p.file), p.title, "time (s)", p.y_label, t.time_s(), ys, *p.dofs);
+  }
+}
+
+}  // namespace
+
+int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostream& err) {
+  LeverScenario sc;
+  std::optional<LeverSetup> setup;
+  int percentile = 50;
+  try {
+    if (o.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
+    sc = loadLeverScenario(o.scenario);
+    if (o.intervals) {
+      if (*o.intervals < 1)
+        throw std::invalid_argument("--intervals " + std::to_string(*o.intervals) +
+                                    ": must be at least 1");
+      sc.intervals = *o.intervals;
+    }
+    percentile = o.percentile.value_or(sc.percentile);
+    if (percentile != 5 && percentile != 50 && percentile != 95)
+      throw std::invalid_argument("--percentile " + std::to_string(percentile) +
+                                  ": expected 5, 50 or 95");
+    setup.emplace(buildLever(sc, percentile));
+  } catch (const ScenarioError& e) {
+    err << "dhsim lever: error: " << e.what() << "\n";
+    return 2;
+  } catch (const models::AvatarFileError& e) {
+    err << "dhsim lever: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    err << "dhsim lever: error: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::optional<ResultFolder> result_folder;
+  if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim lever", err)) return code;
+  ResultFolder& folder = *result_folder;
+  if (o.report) folder.writeReportOnCommit(err);
+  nlohmann::json summary;
+  try {
+    std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
+                               std::filesystem::copy_options::overwrite_existing);
+    summary["scenario"] = sc.name;
+    summary["percentile"] = percentile;
+    summary["intervals"] = sc.intervals;
+    summary["transcription"] = sc.transcription;
+    summary["free_dofs"] = setup->problem.free_dofs.size();
+
+    auto fail = [&](const std::string& status, const std::string& message, nlohmann::json j) {
+      j.update(summary);
+      j["status"] = status;
+      j["message"] = message;
+      folder.writeJson("summary.json", j);
+      folder.commit();
+      err << "dhsim lever: " << status << ": " << message << "\n";
+      out << j.dump(2) << "\n";
+      return 1;
+    };
+
+    // A target no posture reaches: say so without a long, hopeless solve.
+    for (const auto& [miss, point, when] :
+         {std::tuple{setup->start_miss_m, setup->start_miss_point, 0.0},
+          std::tuple{setup->end_miss_m, setup->end_miss_point, sc.duration_s}}) {
+      const double slack =
+          kReachSlack_m + (point == sc.handle_point ? sc.path_tolerance_m : sc.wheel_tolerance_m);
+      if (miss > slack) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "point '%s' cannot reach its target at t = %.3g s: the closest posture "
+                      "within the joint limits misses it by %.3f m",
+                      point.c_str(), when, miss);
+        return fail("unreachable", text, nlohmann::json::object());
+      }
+    }
+
+    engine::CollocationOptions options = leverSolverOptions(sc);
+    if (!o.quiet) {
+      err << "dhsim lever: " << setup->problem.free_dofs.size() << " free DOFs, " << sc.intervals
+          << " " << sc.transcription << " intervals, percentile " << percentile << "\n";
+      options.ipopt.progress = [&err](int iteration, double objective, double infeasibility) {
+        char line[128];
+        std::snprintf(line, sizeof line,
+                      "lever: iteration %4d  objective %12.6g  infeasibility %9.3e\n", iteration,
+                      objective, infeasibility);
+        err << line << std::flush;
+        return true;
+      };
+    }
+    applyLeverGuess(*setup);
+    const engine::OcpSolution solution =
+        engine::solveCollocation(*setup->avatar, setup->problem, options);
+
+    summary["iterations"] = solution.iterations;
+    const nlohmann::json timing = {{"solve_time_s", solution.wall_s}};
+    summary["ipopt_status"] = solution.status;
+    summary["objective"] = solution.objective;
+    summary["max_constraint_violation"] = solution.max_constraint_violation;
+    if (!solution.success) return fail("failed", solution.message, nlohmann::json::object());
+    summary["status"] = "solved";
+
+    const LeverPathCheck path = checkLeverPath(*setup, sc, solution.trajectory);
+    const engine::Trajectory metabolic = metabolicRate(setup->problem, solution.trajectory);
+    const VerificationReport report =
+        verifySolution(*setup->avatar, setup->problem, solution, VerificationOptions{});
+
+    // The goal's own value (smoothed, the transcription's quadrature) when it is the goal; the
+    // trapezoid of the exact rate otherwise.
+    const double trapezoid_J = integrateTrapezoid(metabolic, "metabolic/total_W");
+    summary["metabolic_energy_J"] = sc.metabolic_weight > 0.0 && solution.goals.count("metabolic")
+                                        ? solution.goals.at("metabolic") / sc.metabolic_weight
+                                        : trapezoid_J;
+    summary["metabolic_energy_trapezoid_J"] = trapezoid_J;
+    summary["basal_rate_W"] = setup->problem.basal_rate_W;
+    summary["goals"] = solution.goals;
+    summary["peak_torque_Nm"] = peakTorques(solution.trajectory, setup->problem.free_dofs);
+    summary["path"] = {{"max_handle_error_mm", 1000.0 * path.max_handle_error_m},
+                       {"max_wheel_error_mm", 1000.0 * path.max_wheel_error_m},
+                       {"tolerance_mm", 1000.0 * sc.path_tolerance_m}};
+    summary["verification"] = verificationJson(report);
+
+    const auto angular = engine::angularColumns(setup->avatar->model());
+    engine::writeSto(solution.trajectory, folder.path("solution.sto"), angular, "lever solution",
+                     {{"percentile", std::to_string(percentile)}});
+    engine::writeSto(metabolic, folder.path("metabolic.sto"), angular, "lever metabolic rate");
+    engine::writeSto(path.hand_path, folder.path("hand_path.sto"), {}, "lever hand path");
+    folder.writeJson("verification.json", verificationJson(report));
+    engine::exportMotionGlb(*setup->avatar, fullMotion(*setup, solution.trajectory),
+                            folder.path("motion.glb"));
+    writePlots(folder, solution.trajectory, setup->problem.free_dofs);
+    folder.writeJson("timing.json", timing);
+    folder.writeJson("summary.json", summary);
+    folder.commit();
+    nlohmann::json printed = summary;
+    printed.update(timing);
+    out << printed.dump(2) << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    return sealFailedRun(folder, summary, e.what(), "dhsim lever", err);
+  }
+}
+
+}  // namespace dhsim::studies

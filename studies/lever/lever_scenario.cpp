@@ -1,0 +1,405 @@
+#include "studies/lever/lever_scenario.h"
+
+#include <Simbody.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "models/avatar_description.h"
+#include "models/avatar_scaling.h"
+#include "models/joint_strength.h"
+#include "models/yaml_reader.h"
+#include "physiology/motion_demand.h"
+#include "physiology/person.h"
+#include "studies/common/input_ranges.h"
+#include "studies/common/motion_measures.h"
+#include "studies/common/scenario_fields.h"
+#include "studies/common/scenario_posture.h"
+
+namespace dhsim::studies {
+namespace {
+
+using Reader = ScenarioReader;
+using Fields = ScenarioFields;
+constexpr double kDegToRad = M_PI / 180.0;
+
+std::string leverScenarioPath(const std::string& name) {
+  return name == "lever" ? builtinScenarioPath(name) : "";
+}
+
+/// Damped least squares on the hand points' Jacobians over the free DOFs, with a pull toward
+/// `q_ref` in the null space; joint limits kept by clamping (1 deg inside). Returns the largest
+/// remaining point error (m) and names that point.
+double solveHands(const engine::AvatarSystem& avatar, const std::vector<int>& free,
+                  const std::vector<int>& points, const std::vector<Eigen::Vector3d>& targets,
+                  const Eigen::VectorXd& q_ref, Eigen::VectorXd& q, std::string& worst_point) {
+  const models::AvatarModel& model = avatar.model();
+  const int nf = static_cast<int>(free.size()), m = 3 * static_cast<int>(points.size());
+  Eigen::VectorXd lower(nf), upper(nf);
+  for (int i = 0; i < nf; ++i) {
+    const double margin = model.dof(free[i]).type == models::JointType::Revolute ? kDegToRad : 0.0;
+    lower[i] = model.dof(free[i]).lower + margin;
+    upper[i] = model.dof(free[i]).upper - margin;
+  }
+  SimTK::State state = avatar.makeState();
+  Eigen::VectorXd e(m);
+  Eigen::MatrixXd jac(m, nf);
+  auto evaluate = [&] {
+    avatar.setQ(state, q);
+    for (size_t k = 0; k < points.size(); ++k) {
+      e.segment<3>(3 * k) = targets[k] - avatar.pointPosition(state, points[k]);
+      jac.middleRows<3>(3 * k) = avatar.pointJacobian(state, points[k])(Eigen::all, free);
+    }
+  };
+  constexpr double kDamping = 0.02, kPull = 0.05, kMaxStep = 0.1;
+  std::vector<bool> locked(nf);
+  for (int iteration = 0; iteration < 1000; ++iteration) {
+    evaluate();
+    if (e.lpNorm<Eigen::Infinity>() < 1e-7) break;
+    // Joints at a limit that the step would push beyond drop out of the step (active set).
+    std::fill(locked.begin(), locked.end(), false);
+    Eigen::VectorXd dq(nf);
+    for (int pass = 0; pass <= nf; ++pass) {
+      Eigen::MatrixXd ja = jac;
+      for (int i = 0; i < nf; ++i) {
+        if (locked[i]) ja.col(i).setZero();
+      }
+      const Eigen::LDLT<Eigen::MatrixXd> ldlt(
+          ja * ja.transpose() + kDamping * kDamping * Eigen::MatrixXd::Identity(m, m));
+      Eigen::VectorXd pull(nf);
+      for (int i = 0; i < nf; ++i)
+        pull[i] = locked[i] ? 0.0 : kPull * (q_ref[free[i]] - q[free[i]]);
+      dq = ja.transpose() * ldlt.solve(e) + pull - ja.transpose() * ldlt.solve(ja * pull);
+      bool changed = false;
+      for (int i = 0; i < nf; ++i) {
+        const double x = q[free[i]];
+        if (!locked[i] &&
+            ((x <= lower[i] + 1e-9 && dq[i] < 0.0) || (x >= upper[i] - 1e-9 && dq[i] > 0.0))) {
+          locked[i] = true;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    const double biggest = dq.lpNorm<Eigen::Infinity>();
+    if (biggest > kMaxStep) dq *= kMaxStep / biggest;
+    for (int i = 0; i < nf; ++i) q[free[i]] = std::clamp(q[free[i]] + dq[i], lower[i], upper[i]);
+  }
+  evaluate();
+  double worst = 0.0;
+  for (size_t k = 0; k < points.size(); ++k) {
+    const double miss = e.segment<3>(3 * k).norm();
+    if (miss >= worst) {
+      worst = miss;
+      worst_point = model.points()[points[k]].name;
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+double pathFraction(const std::string& time_law, double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  if (time_law == "minimum-jerk") return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+  if (time_law == "smoothstep") return s * s * (3.0 - 2.0 * s);
+  if (time_law == "linear") return s;
+  throw std::invalid_argument("time_law '" + time_law +
+                              "': expected minimum-jerk, smoothstep or linear");
+}
+
+LeverScenario loadLeverScenario(const std::string& path_or_name) {
+  const std::string builtin = leverScenarioPath(path_or_name);
+  const std::string path = builtin.empty() ? path_or_name : builtin;
+  Reader r(path, &leverScenarioRanges());
+  const YAML::Node root = loadScenarioYaml(path, "lever");
+  r.checkKeys(
+      root, "",
+      {"name", "avatar", "seat", "free_branches", "motion", "handle", "wheel", "goal", "solver"});
+  LeverScenario sc;
+  sc.source = path;
+  sc.name =
+      root["name"] ? r.text(root["name"], "name") : std::filesystem::path(path).stem().string();
+
+  const Fields avatar(r, mapOrEmpty(root, "avatar"), "avatar", {"sex", "percentile"});
+  if (YAML::Node n = avatar.get("sex")) {
+    try {
+      sc.sex = models::parseSex(r.text(n, "avatar.sex"), "avatar.sex");
+    } catch (const std::invalid_argument& e) {
+      r.fail("avatar.sex", e.what());
+    }
+  }
+  if (YAML::Node n = avatar.get("percentile")) {
+    sc.percentile = r.integer(n, "avatar.percentile");
+    if (sc.percentile != 5 && sc.percentile != 50 && sc.percentile != 95)
+      r.fail("avatar.percentile", "= " + std::to_string(sc.percentile) + ": expected 5, 50 or 95");
+  }
+
+  const Fields seat(r, mapOrEmpty(root, "seat"), "seat", {"posture", "feet_on_floor"});
+  if (YAML::Node posture = seat.get("posture")) {
+    if (!posture.IsMap()) r.fail("seat.posture", "expected a mapping DOF: value");
+    for (const auto& item : posture) {
+      const std::string dof = r.key(item.first, "seat.posture");
+      sc.seat_posture[dof] = r.number(item.second, "seat.posture." + dof, false, "seat.posture.*");
+    }
+  }
+  seat.flag("feet_on_floor", sc.feet_on_floor);
+
+  if (YAML::Node branches = root["free_branches"]) {
+    if (!branches.IsSequence() || branches.size() == 0)
+      r.fail("free_branches", "expected a non-empty list of branch names");
+    sc.free_branches.clear();
+    for (size_t i = 0; i < branches.size(); ++i)
+      sc.free_branches.push_back(r.text(branches[i], Reader::index("free_branches", i)));
+  }
+
+  const Fields motion(
+      r, mapOrEmpty(root, "motion"), "motion",
+      {"duration", "intervals", "transcription", "time_law", "interpolate_torque_midpoints"});
+  motion.positive("duration", sc.duration_s);
+  motion.positiveInt("intervals", sc.intervals);
+  motion.text("transcription", sc.transcription);
+  if (sc.transcription != "hermite-simpson" && sc.transcription != "trapezoidal")
+    r.fail("motion.transcription",
+           "'" + sc.transcription + "': expected hermite-simpson or trapezoidal");
+  motion.text("time_law", sc.time_law);
+  motion.flag("interpolate_torque_midpoints", sc.interpolate_torque_midpoints);
+  try {
+    pathFraction(sc.time_law, 0.5);
+  } catch (const std::invalid_argument& e) {
+    r.fail("motion.time_law", e.what());
+  }
+
+  if (!root["handle"]) r.fail("handle", "missing field");
+  const Fields handle(r, root["handle"], "handle",
+                      {"point", "start", "end", "tolerance", "resistance"});
+  handle.text("point", sc.handle_point);
+  handle.vector3("start", sc.handle_start_m, true);
+  handle.vector3("end", sc.handle_end_m, true);
+  if ((sc.handle_end_m - sc.handle_start_m).norm() < 1e-6)
+    r.fail("handle.end", "must differ from handle.start");
+  handle.nonNegative("tolerance", sc.path_tolerance_m);
+  handle.nonNegative("resistance", sc.resistance_N);
+
+  const Fields wheel(r, mapOrEmpty(root, "wheel"), "wheel", {"point", "position", "tolerance"});
+  wheel.text("point", sc.wheel_point);
+  wheel.vector3("position", sc.wheel_m);
+  wheel.nonNegative("tolerance", sc.wheel_tolerance_m);
+
+  const Fields goal(
+      r, mapOrEmpty(root, "goal"), "goal",
+      {"metabolic_weight", "effort_weight", "maintenance_heat", "basal_rate", "age",
+       "smooth_abs_epsilon", "strength_limits", "displacement_weight", "torque_rate_weight"});
+  goal.nonNegative("metabolic_weight", sc.metabolic_weight);
+  goal.nonNegative("effort_weight", sc.effort_weight);
+  goal.nonNegative("displacement_weight", sc.displacement_weight);
+  goal.nonNegative("torque_rate_weight", sc.torque_rate_weight);
+  if (!(sc.metabolic_weight > 0.0 || sc.effort_weight > 0.0))
+    r.fail("goal", "metabolic_weight or effort_weight must be positive");
+  goal.nonNegative("maintenance_heat", sc.maintenance_heat_W_Nm);
+  if (goal.get("basal_rate")) {
+    double basal = 0.0;
+    goal.nonNegative("basal_rate", basal);
+    sc.basal_rate_W = basal;
+  }
+  goal.positive("age", sc.age_years);
+  goal.positive("smooth_abs_epsilon", sc.smooth_abs_epsilon);
+  goal.flag("strength_limits", sc.strength_limits);
+
+  const Fields solver(r, mapOrEmpty(root, "solver"), "solver",
+                      {"max_iterations", "tolerance", "constraint_tolerance", "max_wall_s",
+                       "threads", "central_differences", "hessian", "ipopt"});
+  readScenarioSolver(solver, sc.solver);
+  solver.flag("central_differences", sc.central_differences);
+  return sc;
+}
+
+Eigen::Vector3d handleTarget_G_m(const LeverScenario& sc, const Eigen::Vector3d& hip_G_m,
+                                 double t_s) {
+  const double s = pathFraction(sc.time_law, t_s / sc.duration_s);
+  return hip_G_m + sc.handle_start_m + s * (sc.handle_end_m - sc.handle_start_m);
+}
+
+engine::CollocationOptions leverSolverOptions(const LeverScenario& sc) {
+  engine::CollocationOptions options = sc.solver.collocationOptions();
+  options.dynamics_jacobian = sc.central_differences ? engine::DynamicsJacobian::CentralDifferences
+                                                     : engine::DynamicsJacobian::Exact;
+  return options;
+}
+
+LeverSetup buildLever(const LeverScenario& sc, int percentile) {
+  if (percentile != 5 && percentile != 50 && percentile != 95)
+    throw std::invalid_argument("percentile " + std::to_string(percentile) +
+                                ": expected 5, 50 or 95");
+  const std::string field = sc.source + ": ";
+  const models::AvatarDescription description =
+      models::loadAvatarDescription(models::builtinAvatarPath(false));
+  auto model = std::make_shared<const models::AvatarModel>(
+      models::scaleAvatar(description, models::presetBody(sc.sex, percentile)));
+
+  LeverSetup setup;
+  engine::AvatarSystemOptions options;
+  options.actuators = true;
+  options.strength_limited = true;
+  setup.avatar = std::make_unique<engine::AvatarSystem>(model, engine::Conversion::Merged, options);
+  const engine::AvatarSystem& avatar = *setup.avatar;
+
+  // Seat posture, held DOFs.
+  Eigen::VectorXd q = scenarioPosture(*model, sc.seat_posture, sc.source, "seat.posture",
+                                      model->neutralPosture(), JointLimitCheck{true, ""});
+  SimTK::State state = avatar.makeState();
+  if (sc.feet_on_floor) {
+    avatar.setQ(state, q);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int p = 0; p < static_cast<int>(model->points().size()); ++p)
+      lowest = std::min(lowest, avatar.pointPosition(state, p).z());
+    const int tz = model->findFrame("pelvis_tz");
+    if (tz < 0 || model->frames()[tz].dof < 0)
+      throw ScenarioError(field + "seat.feet_on_floor: the model has no pelvis_tz DOF");
+    q[model->frames()[tz].dof] -= lowest;
+  }
+  avatar.setQ(state, q);
+  const int hip = model->findPoint("hip_point");
+  if (hip < 0) throw ScenarioError(field + "the model has no hip_point");
+  setup.hip_point_G_m = avatar.pointPosition(state, hip);
+  setup.seat_posture = q;
+
+  // Free DOFs: the named branches.
+  engine::OcpProblem& p = setup.problem;
+  std::vector<int> free;
+  for (size_t b = 0; b < sc.free_branches.size(); ++b) {
+    const std::string& name = sc.free_branches[b];
+    bool found = false;
+    for (const models::Branch& branch : model->branches()) {
+      if (branch.name != name) continue;
+      found = true;
+      for (int f : branch.frames) {
+        if (model->frames()[f].dof < 0) continue;
+        free.push_back(model->frames()[f].dof);
+        p.free_dofs.push_back(model->frames()[f].name);
+      }
+    }
+    if (!found)
+      throw ScenarioError(field + "free_branches[" + std::to_string(b) + "]: unknown branch '" +
+                          name + "'");
+  }
+  for (int dof : free) {
+    if (avatar.isGlobalDof(dof))
+      throw ScenarioError(field + "free_branches: the global DOFs are held at the seat");
+  }
+
+  const int handle = model->findPoint(sc.handle_point);
+  if (handle < 0)
+    throw ScenarioError(field + "handle.point: unknown point '" + sc.handle_point + "'");
+  const int wheel = model->findPoint(sc.wheel_point);
+  if (wheel < 0) throw ScenarioError(field + "wheel.point: unknown point '" + sc.wheel_point + "'");
+  if (handle == wheel) throw ScenarioError(field + "wheel.point: is the handle's point too");
+
+  const Eigen::Vector3d hip_G = setup.hip_point_G_m;
+  const Eigen::Vector3d wheel_G = hip_G + sc.wheel_m;
+  p.held_posture = q;
+  p.duration_s = sc.duration_s;
+  p.intervals = sc.intervals;
+  p.transcription = sc.transcription;
+  p.interpolate_torque_midpoints = sc.interpolate_torque_midpoints;
+  const LeverScenario scenario = sc;
+  p.point_targets.push_back(
+      {sc.handle_point,
+       [scenario, hip_G](double t) { return handleTarget_G_m(scenario, hip_G, t); }, true, 0.0,
+       sc.path_tolerance_m});
+  p.point_targets.push_back(
+      {sc.wheel_point, [wheel_G](double) { return wheel_G; }, true, 0.0, sc.wheel_tolerance_m});
+  for (const std::string& name : p.free_dofs) {
+    p.initial_u[name] = 0.0;
+    p.final_u[name] = 0.0;
+  }
+  p.effort_weight = sc.effort_weight;
+  p.displacement_weight = sc.displacement_weight;
+  p.torque_rate_weight = sc.torque_rate_weight;
+  if (sc.effort_weight > 0.0) {
+    for (size_t i = 0; i < free.size(); ++i) {
+      if (!avatar.strength().isActuated(free[i])) continue;
+      const double peak = avatar.strength().maxTorque(free[i], q[free[i]], 0.0);
+      if (peak > 0.0) p.torque_scale[p.free_dofs[i]] = peak;
+    }
+  }
+  p.metabolic_weight = sc.metabolic_weight;
+  p.default_maintenance_heat = sc.maintenance_heat_W_Nm;
+  p.smooth_abs_epsilon = sc.smooth_abs_epsilon;
+  if (sc.basal_rate_W) {
+    p.basal_rate_W = *sc.basal_rate_W;
+  } else {
+    p.basal_rate_W = basalRate_W(*model, sc.age_years);
+  }
+  p.strength_limits = sc.strength_limits;
+
+  // The handle's resistance: constant, opposing the motion along the line.
+  const Eigen::Vector3d resistance =
+      sc.resistance_N * (sc.handle_start_m - sc.handle_end_m).normalized();
+  setup.loads.push_back({sc.handle_point, [resistance](double) { return resistance; },
+                         [](double) { return Eigen::Vector3d::Zero(); }});
+  setup.avatar->setExternalLoads(setup.loads);
+
+  // Initial guess: hands on their targets at both ends (IK from a reaching posture).
+  Eigen::VectorXd q_ref = q;
+  for (const char* side : {"r", "l"}) {
+    const std::string s(side);
+    for (const auto& [dof, deg] : std::vector<std::pair<std::string, double>>{
+             {"shoulder_flexion_" + s, 40.0}, {"elbow_flexion_" + s, 60.0}}) {
+      const int f = model->findFrame(dof);
+      if (f >= 0 && model->frames()[f].dof >= 0 &&
+          std::find(free.begin(), free.end(), model->frames()[f].dof) != free.end())
+        q_ref[model->frames()[f].dof] += deg * kDegToRad;
+    }
+  }
+  setup.start_posture = q_ref;
+  setup.start_miss_m =
+      solveHands(avatar, free, {handle, wheel}, {handleTarget_G_m(sc, hip_G, 0.0), wheel_G}, q_ref,
+                 setup.start_posture, setup.start_miss_point);
+  setup.end_posture = setup.start_posture;
+  setup.end_miss_m = solveHands(avatar, free, {handle, wheel},
+                                {handleTarget_G_m(sc, hip_G, sc.duration_s), wheel_G}, q_ref,
+                                setup.end_posture, setup.end_miss_point);
+  // Between them the posture moves with the handle's time law; the torques are those of inverse
+  // dynamics along it, with the handle's resistance, so the guess satisfies the dynamics.
+  std::vector<std::string> columns;
+  for (const char* kind : {"q/", "u/", "udot/", "tau/"}) {
+    for (const std::string& name : p.free_dofs) columns.push_back(kind + name);
+  }
+  setup.guess = engine::Trajectory(columns);
+  const int nf = static_cast<int>(free.size());
+  const int rows = 2 * std::max(1, sc.intervals) + 1;
+  const Eigen::VectorXd delta = setup.end_posture - setup.start_posture;
+  constexpr double kStep = 1e-4;
+  for (int k = 0; k < rows; ++k) {
+    const double s = static_cast<double>(k) / (rows - 1), T = sc.duration_s;
+    const double f = pathFraction(sc.time_law, s);
+    const double df = (pathFraction(sc.time_law, std::min(1.0, s + kStep)) -
+                       pathFraction(sc.time_law, std::max(0.0, s - kStep))) /
+                      (std::min(1.0, s + kStep) - std::max(0.0, s - kStep));
+    const double ddf = (pathFraction(sc.time_law, std::min(1.0, s + kStep)) - 2.0 * f +
+                        pathFraction(sc.time_law, std::max(0.0, s - kStep))) /
+                       (kStep * kStep);
+    const Eigen::VectorXd qk = setup.start_posture + f * delta;
+    const Eigen::VectorXd uk = (df / T) * delta;
+    const Eigen::VectorXd udk = (s > 0.0 && s < 1.0 ? ddf / (T * T) : 0.0) * delta;
+    state.setTime(s * T);  // the handle's resistance is a force element of the avatar
+    avatar.setQ(state, qk);
+    avatar.setU(state, uk);
+    const Eigen::VectorXd tau = avatar.inverseDynamics(state, udk);
+    Eigen::VectorXd row(4 * nf);
+    for (int i = 0; i < nf; ++i) {
+      row[i] = qk[free[i]];
+      row[nf + i] = uk[free[i]];
+      row[2 * nf + i] = udk[free[i]];
+      row[3 * nf + i] = tau[free[i]];
+    }
+    setup.guess.append(s * sc.duration_s, row);
+  }
+  return setup;
+}
+
+}  // namespace dhsim::studies

@@ -1,0 +1,32 @@
+#pragma once
+// `dhsim march`: the march study (studies/march/march_study.h) on a scenario file or a built-in one,
+// written to a results folder.
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace dhsim::studies {
+
+struct MarchCommandOptions {
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
+  std::string scenario = "hot-march";  ///< file path or a built-in name (hot-march, road-march)
+  std::optional<std::string> sex;
+  std::optional<int> percentile;
+  std::optional<double> stature_m, mass_kg;
+  /// The gait library's folder; none: GaitLibrary::defaultFolder().
+  std::optional<std::string> cache_dir;
+  std::string out_dir;
+  bool quiet = false;
+};
+
+/// Runs the command: writes march.sto (every minute), physiology.sto, gaits/<n>/ (each gait's
+/// summary.json, solution.sto and verification.json), motion.glb (the first and the last gait),
+/// plots, scenario.yaml, timing.json and summary.json. Returns the exit code: 0 when the march was
+/// simulated to its end (the route completed, or a limit ended it: summary.json's completed and
+/// end_reason say which), 1 when it could not be (the person left the physiology model's range,
+/// a solver or integrator failure: summary.json with status and message only), 2 for bad input
+/// (no files).
+int runMarchCommand(const MarchCommandOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace dhsim::studies
