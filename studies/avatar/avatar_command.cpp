@@ -1,5 +1,11 @@
 #include "studies/avatar/avatar_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +15,7 @@
 #include "models/avatar_writer.h"
 #include "studies/avatar/avatar_summary.h"
 #include "studies/common/result_folder.h"
+#include "studies/report/result_report.h"
 
 namespace dhsim::studies {
 namespace {
@@ -62,7 +69,7 @@ int runAvatarCommand(const AvatarCommandOptions& o, std::ostream& out, std::ostr
 
     if (o.out_dir) {
       ResultFolder folder(*o.out_dir);
-      if (o.report) folder.writeReportOnCommit(err);
+      if (o.report) writeReportOnCommit(folder, err);
       models::writeAvatarFile(*model, folder.path("avatar.yaml"));
       engine::exportPoseGlb(avatar, model->neutralPosture(), folder.path("avatar.glb"));
       folder.writeJson("summary.json", json);
@@ -87,6 +94,44 @@ int runAvatarCommand(const AvatarCommandOptions& o, std::ostream& out, std::ostr
     err << "dhsim avatar: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+const models::FieldRanges& avatarFlagRanges() {
+  static const models::FieldRanges ranges(
+      "dhsim avatar flags", {
+                                {"avatar --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
+                                {"avatar --stature", "m", 1.0, 2.3, "stature (with --mass)"},
+                                {"avatar --mass", "kg", 20.0, 250.0, "body mass (with --stature)"},
+                            });
+  return ranges;
+}
+
+Subcommand addAvatarCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<AvatarCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "avatar",
+      "Build a DH avatar scaled to a person; print its DOFs, segments, mass and CoM height");
+  command->add_option("--sex", o->sex, "male or female (default male)");
+  command
+      ->add_option("--percentile", o->percentile,
+                   "reference body: 5, 50 or 95 (default 50; male ISO 3411, female ANSUR II)")
+      ->check(documentedRange(avatarFlagRanges(), "avatar --percentile"));
+  command->add_option("--stature", o->stature_m, "stature, m (1.0-2.3; with --mass)")
+      ->check(documentedRange(avatarFlagRanges(), "avatar --stature"));
+  command->add_option("--mass", o->mass_kg, "body mass, kg (20-250; with --stature)")
+      ->check(documentedRange(avatarFlagRanges(), "avatar --mass"));
+  command->add_option("--model", o->model_path,
+                      "avatar description file (YAML; default: built-in 55-DOF model)");
+  command->add_flag("--hands", o->hands, "use the built-in model with 25-DOF hands (105 DOFs)");
+  command->add_option(
+      "--out", o->out_dir,
+      "folder for avatar.yaml (scaled model), avatar.glb (neutral pose), summary.json");
+  command->add_flag("--json", o->json, "print one JSON object instead of the table");
+  command->add_option("--conversion", o->conversion,
+                      "Simbody tree: merged (compound mobilizers, default) or per-dof (reference)");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runAvatarCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

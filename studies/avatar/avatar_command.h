@@ -4,11 +4,13 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include "models/field_range.h"
+#include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
 struct AvatarCommandOptions {
-  bool report = true;  ///< writes report.html with the result (--no-report: does not)
+  bool report = true;               ///< writes report.html with the result (--no-report: does not)
   std::optional<std::string> sex;   ///< "male" | "female"; default male
   std::optional<int> percentile;    ///< 5 | 50 | 95; default 50
   std::optional<double> stature_m;  ///< with mass_kg, instead of a percentile
@@ -22,5 +24,11 @@ struct AvatarCommandOptions {
 
 /// Runs the command; returns the process exit code (0 ok, 2 bad input, 1 other failure).
 int runAvatarCommand(const AvatarCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// The documented ranges of the numeric flags of `dhsim avatar` ("avatar --flag").
+const models::FieldRanges& avatarFlagRanges();
+
+/// Adds `dhsim avatar` with its flags to the command line `dhsim`.
+Subcommand addAvatarCommand(CLI::App& dhsim);
 
 }  // namespace dhsim::studies

@@ -1,6 +1,6 @@
 #pragma once
-// The dhsim command line: every subcommand with its flags, their documented ranges
-// (studies/common/input_ranges.h) and the command each one runs.
+// The dhsim command line: the subcommands each study adds (add<Study>Command, in its own folder)
+// and `dhsim ranges`; parses the arguments and runs the chosen one.
 
 #include <memory>
 #include <ostream>

@@ -12,8 +12,6 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "studies/report/result_report.h"
-
 namespace dhsim::studies {
 namespace fs = std::filesystem;
 namespace {
@@ -132,13 +130,14 @@ void ResultFolder::writeJson(const std::string& name, const nlohmann::json& json
 
 void ResultFolder::commit() {
   if (committed_) return;
-  if (report_warnings_) {
+  if (commit_writer_) {
     fs::path name(dir_);
     if (name.filename().empty()) name = name.parent_path();
     try {
-      writeResultReport(partial_, name.filename().string());
+      commit_writer_(partial_, name.filename().string());
     } catch (const std::exception& e) {
-      *report_warnings_ << "dhsim: warning: report.html not written: " << e.what() << "\n";
+      *commit_warnings_ << "dhsim: warning: " << commit_file_ << " not written: " << e.what()
+                        << "\n";
     }
   }
   std::error_code ec;

@@ -12,6 +12,7 @@
 // refused rather than replaced. A command that adds a file to an existing result (dhsim verify)
 // opens it with `update`: the partial folder starts as a copy of DIR (hard links where possible).
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -41,10 +42,17 @@ class ResultFolder {
   /// name, an empty one, or one with a "." or ".." part.
   std::string path(const std::string& name);
   void writeJson(const std::string& name, const nlohmann::json& json);
-  /// Has commit() first write report.html into the result (studies/report/result_report.h), so that
-  /// the page comes with the files it shows. A page that cannot be written is a warning on
+  /// A file written into the result from the files already in it, as the result is committed:
+  /// called with the partial folder and the result's name (the last part of dir()).
+  using CommitWriter = std::function<void(const std::string& partial_dir, const std::string& name)>;
+  /// Has commit() first call `writer` (report.html: studies/report/result_report.h), so that the
+  /// file comes with the files it is made from. A `file` that cannot be written is a warning on
   /// `warnings`, never a lost result.
-  void writeReportOnCommit(std::ostream& warnings) { report_warnings_ = &warnings; }
+  void writeOnCommit(const std::string& file, CommitWriter writer, std::ostream& warnings) {
+    commit_file_ = file;
+    commit_writer_ = std::move(writer);
+    commit_warnings_ = &warnings;
+  }
   /// Moves the partial folder into place (see the file comment). Throws std::runtime_error if the
   /// file system refuses; the previous result is then untouched.
   void commit();
@@ -61,7 +69,9 @@ class ResultFolder {
   std::string partial_;
   Mode mode_;
   bool committed_ = false;
-  std::ostream* report_warnings_ = nullptr;  ///< set: write report.html on commit
+  std::string commit_file_;
+  CommitWriter commit_writer_;  ///< set: writes commit_file_ on commit
+  std::ostream* commit_warnings_ = nullptr;
 };
 
 /// Opens `folder` as the result folder `dir` of a command run (`command` as its messages name it,

@@ -7,10 +7,12 @@
 #include <initializer_list>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "engine/optimal_control/collocation.h"
+#include "models/field_range.h"
 #include "models/yaml_reader.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
 
@@ -79,6 +81,10 @@ inline void readIpoptOptions(const ScenarioReader& r, const YAML::Node& ipopt,
     options[key] = r.text(item.second, field + "." + key);
   }
 }
+
+/// `rows` and the rows of the `solver:` section the optimal-control scenarios share
+/// (ScenarioSolver, studies/common/scenario_fields.h).
+std::vector<models::FieldRange> withSolverSection(std::vector<models::FieldRange> rows);
 
 /// The settings every optimal-control scenario's `solver:` section has.
 struct ScenarioSolver {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "models/yaml_reader.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
 

@@ -4,7 +4,6 @@
 
 #include "models/avatar_scaling.h"
 #include "models/yaml_reader.h"
-#include "studies/common/input_ranges.h"
 
 namespace dhsim::studies {
 namespace {
@@ -21,6 +20,37 @@ std::vector<std::string> readNames(const Reader& r, const YAML::Node& node,
 }
 
 }  // namespace
+
+const models::FieldRanges& ergonomicsScenarioRanges() {
+  static const models::FieldRanges ranges(
+      "ergonomics scenario (dhsim posture / reach / grasp --scenario)",
+      {
+          {"seat.hip_point", "m", -5.0, 5.0, "hip point of the seated operator, ground"},
+          {"seat.pelvis_tilt", "deg", -90.0, 90.0, "seated pelvis tilt"},
+          {"seat.hip_flexion", "deg", -90.0, 180.0, "seated hip flexion"},
+          {"seat.knee_flexion", "deg", -30.0, 180.0, "seated knee flexion"},
+          {"seat.ankle_dorsiflexion", "deg", -90.0, 90.0, "seated ankle dorsiflexion"},
+          {"locked.*", "deg (revolute), m (prismatic)", -1000.0, 1000.0,
+           "value of a held DOF added to the neutral"},
+          {"targets[].position", "m", -10.0, 10.0, "target of a point, ground"},
+          {"directions[].axis", "1", -10.0, 10.0, "axis of the point's frame (normalized)"},
+          {"directions[].direction", "1", -10.0, 10.0,
+           "direction the axis must take, ground (normalized)"},
+          {"directions[].tolerance", "deg", 1e-3, 180.0, "largest angle from the direction"},
+          {"weights.*", "1", 0.0, 1e6, "weight of one measure in the objective"},
+          {"floor.z", "m", -10.0, 10.0, "height of the floor, ground"},
+          {"obstacles[].lower", "m", -100.0, 100.0, "lower corner of an obstacle box, ground"},
+          {"obstacles[].upper", "m", -100.0, 100.0, "upper corner of an obstacle box, ground"},
+          {"reach.lower", "m", -10.0, 10.0, "lower corner of the reach grid, ground"},
+          {"reach.upper", "m", -10.0, 10.0, "upper corner of the reach grid, ground"},
+          {"reach.resolution", "1", 1, 200,
+           "grid points along each axis (at most 1e6 points in all)"},
+          {"reach.threads", "1", 1, 64, "worker processes"},
+          {"grasp.contacts[].force", "N", -1e4, 1e4, "force of the object on the hand, ground"},
+          {"grasp.threshold", "%", 0.1, 1000.0, "share of strength above which a joint is flagged"},
+      });
+  return ranges;
+}
 
 engine::MeasureWeights measureWeights(const std::string& measure, const std::string& field) {
   if (measure == "discomfort") return {0.0, 1.0, 0.0, 0.0};

@@ -36,9 +36,13 @@
 
 #include "engine/posture/posture_problem.h"
 #include "models/avatar_model.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/avatar_choice.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
+
+/// Most grid points of a reach zone.
+constexpr long kMaxZonePoints = 1'000'000;
 
 /// The seat pose of a seated operator (deg; hip point in ground, m).
 struct SeatSpec {
@@ -100,5 +104,8 @@ engine::PostureProblem operatorProblem(const models::AvatarModel& model, bool se
 /// The full problem of a scenario for `model`.
 engine::PostureProblem scenarioProblem(const models::AvatarModel& model,
                                        const ErgonomicsScenario& scenario);
+
+/// The documented ranges of the scenario's numbers.
+const models::FieldRanges& ergonomicsScenarioRanges();
 
 }  // namespace dhsim::studies

@@ -1,5 +1,11 @@
 #include "studies/ergonomics/grasp_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <Simbody.h>
 
 #include <cstdio>
@@ -7,10 +13,11 @@
 #include "engine/posture/posture_prediction.h"
 #include "engine/simulation/gltf_export.h"
 #include "models/joint_strength.h"
+#include "studies/common/result_folder.h"
 #include "studies/ergonomics/ergonomics_scenario.h"
 #include "studies/ergonomics/grasp_analysis.h"
 #include "studies/ergonomics/posture_command.h"
-#include "studies/common/result_folder.h"
+#include "studies/report/result_report.h"
 
 namespace dhsim::studies {
 
@@ -31,7 +38,7 @@ int runGraspCommand(const GraspCommandOptions& o, std::ostream& out, std::ostrea
       contacts.push_back({point, force});
     }
     ResultFolder folder(o.out_dir);
-    if (o.report) folder.writeReportOnCommit(err);
+    if (o.report) writeReportOnCommit(folder, err);
     const engine::PostureSolution posture =
         engine::predictPosture(avatar, scenarioProblem(*model, sc));
     if (posture.status == engine::PostureStatus::Failed) {
@@ -99,6 +106,23 @@ int runGraspCommand(const GraspCommandOptions& o, std::ostream& out, std::ostrea
     err << "dhsim grasp: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+Subcommand addGraspCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<GraspCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "grasp",
+      "Static finger, wrist, elbow and shoulder torques of a grasp (tau = sum J^T (-F)), "
+      "against strength");
+  command
+      ->add_option("--scenario", o->scenario,
+                   "ergonomics scenario YAML file with a grasp section, or the built-in "
+                   "lever-grasp (seated operator pulling a lever handle with 5 N)")
+      ->required();
+  command->add_option("--out", o->out_dir, "results folder: summary.json, posture.glb")->required();
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runGraspCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

@@ -1,5 +1,11 @@
 #include "studies/ergonomics/posture_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,9 +14,9 @@
 
 #include "engine/posture/posture_prediction.h"
 #include "engine/simulation/gltf_export.h"
-#include "studies/ergonomics/ergonomics_scenario.h"
-#include "studies/common/input_ranges.h"
 #include "studies/common/result_folder.h"
+#include "studies/ergonomics/ergonomics_scenario.h"
+#include "studies/report/result_report.h"
 
 namespace dhsim::studies {
 namespace {
@@ -38,7 +44,7 @@ engine::PostureTarget parseTarget(const std::string& text) {
       throw bad("'" + item + "' is not a number");
     }
     if (used != item.size()) throw bad("'" + item + "' is not a number");
-    const std::string violation = commandLineRanges().violation("posture --target", v);
+    const std::string violation = postureFlagRanges().violation("posture --target", v);
     if (!violation.empty()) throw bad("coordinate " + violation);
     t.position_G_m[i++] = v;
   }
@@ -148,7 +154,7 @@ int runPostureCommand(const PostureCommandOptions& o, std::ostream& out, std::os
     const engine::PostureProblem problem = scenarioProblem(*model, sc);
     std::optional<ResultFolder> folder;
     if (o.out_dir) folder.emplace(*o.out_dir);
-    if (folder && o.report) folder->writeReportOnCommit(err);
+    if (folder && o.report) writeReportOnCommit(*folder, err);
     const engine::PostureSolution solution = engine::predictPosture(avatar, problem);
 
     nlohmann::json j = postureJson(avatar, solution);
@@ -199,6 +205,44 @@ int runPostureCommand(const PostureCommandOptions& o, std::ostream& out, std::os
     err << "dhsim posture: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+const models::FieldRanges& postureFlagRanges() {
+  static const models::FieldRanges ranges(
+      "dhsim posture flags",
+      {
+          {"posture --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
+          {"posture --target", "m", -10.0, 10.0, "each coordinate of a target, ground"},
+      });
+  return ranges;
+}
+
+Subcommand addPostureCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<PostureCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "posture",
+      "Predict the posture of an operator touching targets (least discomfort, displacement or "
+      "effort); reached or not, residual distance, measures, joints near limits");
+  command->add_option("--scenario", o->scenario,
+                      "ergonomics scenario YAML file, or the built-in cab (seated "
+                      "95th-percentile operator, left hand on the wheel, right index "
+                      "fingertip on a panel button)");
+  command->add_option("--out", o->out_dir, "results folder: summary.json, posture.glb");
+  command->add_option("--sex", o->sex, "male or female (default male)");
+  command->add_option("--percentile", o->percentile, "5, 50 or 95 (default 50)")
+      ->check(documentedRange(postureFlagRanges(), "posture --percentile"));
+  command->add_flag("--seated", o->seated, "seated in the built-in cab's seat (default: standing)");
+  command->add_flag("--hands", o->hands,
+                    "the 105-DOF avatar with hands (index_tip_r, thumb_tip_r, ...)");
+  command->add_option("--target", o->targets,
+                      "POINT=x,y,z: a point of the avatar and its target in ground, m "
+                      "(repeatable)");
+  command->add_option("--measure", o->measure,
+                      "discomfort (default), displacement, effort or potential");
+  command->add_flag("--json", o->json, "print one JSON object instead of the table");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runPostureCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

@@ -10,6 +10,8 @@
 
 #include "engine/multibody/avatar_system.h"
 #include "engine/posture/posture_solution.h"
+#include "models/field_range.h"
+#include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
@@ -35,5 +37,11 @@ nlohmann::json postureJson(const engine::AvatarSystem& avatar,
 /// Runs the command; returns the process exit code (0: a posture was found, reached or not;
 /// 1: the optimizer failed; 2: bad input).
 int runPostureCommand(const PostureCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// The documented ranges of the numeric flags of `dhsim posture` ("posture --flag").
+const models::FieldRanges& postureFlagRanges();
+
+/// Adds `dhsim posture` with its flags to the command line `dhsim`.
+Subcommand addPostureCommand(CLI::App& dhsim);
 
 }  // namespace dhsim::studies

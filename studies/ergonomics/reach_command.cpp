@@ -1,12 +1,19 @@
 #include "studies/ergonomics/reach_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <cmath>
 #include <cstdio>
 
-#include "studies/ergonomics/ergonomics_scenario.h"
 #include "studies/common/result_folder.h"
+#include "studies/ergonomics/ergonomics_scenario.h"
 #include "studies/ergonomics/zone_differentiation.h"
 #include "studies/ergonomics/zone_writers.h"
+#include "studies/report/result_report.h"
 
 namespace dhsim::studies {
 namespace {
@@ -35,7 +42,7 @@ int runReachCommand(const ReachCommandOptions& o, std::ostream& out, std::ostrea
     grid.measures = sc.reach->measures;
     grid.threads = sc.reach->threads;
     ResultFolder folder(o.out_dir);
-    if (o.report) folder.writeReportOnCommit(err);
+    if (o.report) writeReportOnCommit(folder, err);
     int last_pct = -1;
     const ZoneResult z = differentiateZone(model, base, grid, [&](int done, int total) {
       const int pct = 100 * done / total;
@@ -92,6 +99,27 @@ int runReachCommand(const ReachCommandOptions& o, std::ostream& out, std::ostrea
     err << "dhsim reach: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+Subcommand addReachCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<ReachCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "reach",
+      "Zone differentiation: posture, reachability and graded discomfort over a grid of targets");
+  command
+      ->add_option("--scenario", o->scenario,
+                   "ergonomics scenario YAML file with a reach section, or the built-in cab-reach "
+                   "(right index fingertip over a box in front of the seated operator)")
+      ->required();
+  command
+      ->add_option("--out", o->out_dir,
+                   "results folder: points.csv, zone.vti, one PNG per slice and measure, "
+                   "summary.json")
+      ->required();
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runReachCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

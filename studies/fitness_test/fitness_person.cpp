@@ -4,10 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/multibody/multibody_twin.h"
 #include "models/joint_strength.h"
-#include "studies/fitness_test/event_posture.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/avatar_choice.h"
+#include "studies/common/equipment_spec.h"
 
 namespace dhsim::studies {
 
@@ -37,17 +36,6 @@ std::unique_ptr<engine::AvatarSystem> buildEventAvatar(
     avatar->updStrength().setScale(k, scale);
   }
   return avatar;
-}
-
-std::vector<engine::DofCoupling> bilateralCouplings(const std::vector<std::string>& free_dofs) {
-  std::vector<engine::DofCoupling> couplings;
-  for (const std::string& dof : free_dofs) {
-    if (dof.size() < 3 || dof.compare(dof.size() - 2, 2, "_l") != 0) continue;
-    const std::string right = dof.substr(0, dof.size() - 2) + "_r";
-    if (std::find(free_dofs.begin(), free_dofs.end(), right) != free_dofs.end())
-      couplings.push_back({dof, right, 1.0});
-  }
-  return couplings;
 }
 
 const std::vector<std::string>& sagittalEventDofs() {
@@ -94,38 +82,6 @@ std::map<physiology::JointGroup, GroupLoad> groupLoads(const engine::AvatarSyste
     const double fraction = capacity > 0.0 ? std::abs(tau) / capacity : INFINITY;
     GroupLoad& g = out[*group];
     if (g.dof.empty() || fraction > g.fraction) g = {fraction, dofs[i]};
-  }
-  return out;
-}
-
-std::vector<std::map<physiology::JointGroup, GroupLoad>> groupLoadsAlong(
-    const engine::AvatarSystem& avatar, const Eigen::VectorXd& base_posture,
-    const std::vector<std::string>& dofs, const engine::Trajectory& solution, double speed_sign,
-    const std::vector<std::string>& held) {
-  const models::AvatarModel& m = avatar.model();
-  std::vector<int> tau_col;
-  for (const std::string& name : dofs) {
-    tau_col.push_back(solution.findColumn("tau/" + name));
-    if (tau_col.back() < 0)
-      throw std::invalid_argument("groupLoadsAlong: the solution lacks a column of " + name);
-  }
-  std::vector<std::string> all = dofs;
-  all.insert(all.end(), held.begin(), held.end());
-  const engine::MultibodyTwin twin(avatar);
-  std::vector<std::map<physiology::JointGroup, GroupLoad>> out;
-  Eigen::VectorXd q, u, a;
-  for (int r = 0; r < solution.numRows(); ++r) {
-    solutionStateAt(m, base_posture, dofs, solution, r, q, u, a);
-    Eigen::VectorXd tau(all.size()), speed = Eigen::VectorXd::Zero(all.size());
-    for (size_t i = 0; i < dofs.size(); ++i) {
-      speed[i] = speed_sign * u[m.dofIndex(dofs[i])];
-      tau[i] = solution.value(r, tau_col[i]);
-    }
-    if (!held.empty()) {
-      const Eigen::VectorXd id = twin.inverseDynamics(q, u, a);
-      for (size_t i = 0; i < held.size(); ++i) tau[dofs.size() + i] = id[m.dofIndex(held[i])];
-    }
-    out.push_back(groupLoads(avatar, q, all, tau, speed));
   }
   return out;
 }

@@ -11,11 +11,10 @@
 #include <vector>
 
 #include "engine/multibody/avatar_system.h"
-#include "engine/optimal_control/ocp_problem.h"
-#include "engine/simulation/trajectory.h"
 #include "models/body_dimensions.h"
 #include "physiology/joint_group.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/equipment_spec.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
 
@@ -41,10 +40,6 @@ std::unique_ptr<engine::AvatarSystem> buildEventAvatar(
 /// flexion, shoulder flexion and elbow flexion.
 const std::vector<std::string>& sagittalEventDofs();
 
-/// Couplings (OcpProblem::couplings) that make each left-side DOF among `free_dofs` follow its
-/// right-side twin, when that is free too: the two sides of a bilaterally symmetric motion.
-std::vector<engine::DofCoupling> bilateralCouplings(const std::vector<std::string>& free_dofs);
-
 /// How hard a posture works a joint group: the largest |tau| over the isometric strength in its
 /// direction (tau_max(q, 0) or -tau_min(q, 0)) among the group's DOFs, and that DOF.
 struct GroupLoad {
@@ -60,14 +55,5 @@ std::map<physiology::JointGroup, GroupLoad> groupLoads(const engine::AvatarSyste
                                                        const std::vector<std::string>& dofs,
                                                        const Eigen::VectorXd& tau_Nm,
                                                        const Eigen::VectorXd& u = {});
-
-/// groupLoads at every row of a solution (q/, u/, udot/, tau/ columns of the free DOFs `dofs`;
-/// the other DOFs at `base_posture`), the speeds multiplied by `speed_sign` (0: the same path held
-/// at each posture, against the isometric strength). The DOFs `held` (held still, rigid in the
-/// solution) join with the torques that hold them, from inverse dynamics.
-std::vector<std::map<physiology::JointGroup, GroupLoad>> groupLoadsAlong(
-    const engine::AvatarSystem& avatar, const Eigen::VectorXd& base_posture,
-    const std::vector<std::string>& dofs, const engine::Trajectory& solution,
-    double speed_sign = 1.0, const std::vector<std::string>& held = {});
 
 }  // namespace dhsim::studies

@@ -1,5 +1,11 @@
 #include "studies/fitness_test/fitness_test_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,18 +21,18 @@
 #include "physiology/metabolic_equations.h"
 #include "physiology/race_pace.h"
 #include "studies/common/body_flags.h"
-#include "studies/fitness_test/fitness_scoring.h"
-#include "studies/fitness_test/fitness_test_scenario.h"
-#include "studies/gait/gait_analysis.h"
-#include "studies/gait/gait_plots.h"
-#include "studies/common/input_ranges.h"
 #include "studies/common/motion_measures.h"
-#include "studies/timeline/physiology_results.h"
-#include "studies/fitness_test/plank_event.h"
 #include "studies/common/result_folder.h"
 #include "studies/common/stick_figure_plot.h"
 #include "studies/common/time_series_plot.h"
+#include "studies/fitness_test/fitness_scoring.h"
+#include "studies/fitness_test/fitness_test_scenario.h"
+#include "studies/fitness_test/plank_event.h"
 #include "studies/fitness_test/two_mile_run_event.h"
+#include "studies/gait/gait_analysis.h"
+#include "studies/gait/gait_plots.h"
+#include "studies/report/result_report.h"
+#include "studies/timeline/physiology_results.h"
 
 namespace dhsim::studies {
 namespace {
@@ -34,7 +40,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 double checkedFlag(const char* flag, double value) {
-  const std::string violation = commandLineRanges().violation(flag, value);
+  const std::string violation = fitnessTestFlagRanges().violation(flag, value);
   if (!violation.empty()) throw std::invalid_argument(std::string(flag) + " " + violation);
   return value;
 }
@@ -396,7 +402,7 @@ int runFitnessTestCommand(const FitnessTestCommandOptions& o, std::ostream& out,
   if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim fitness-test", err))
     return code;
   ResultFolder& folder = *result_folder;
-  if (o.report) folder.writeReportOnCommit(err);
+  if (o.report) writeReportOnCommit(folder, err);
   const FitnessPerson& person = sc.person;
   nlohmann::json summary = {{"version", sc.version}, {"standard", sc.standard}};
   if (o.scenario) summary["scenario"] = sc.name;
@@ -457,6 +463,65 @@ int runFitnessTestCommand(const FitnessTestCommandOptions& o, std::ostream& out,
   } catch (const std::exception& e) {
     return sealFailedRun(folder, summary, e.what(), "dhsim fitness-test", err);
   }
+}
+
+const models::FieldRanges& fitnessTestFlagRanges() {
+  static const models::FieldRanges ranges(
+      "dhsim fitness-test flags",
+      {
+          {"fitness-test --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
+          {"fitness-test --stature", "m", 1.0, 2.3, "stature (with --mass)"},
+          {"fitness-test --mass", "kg", 20.0, 250.0, "body mass (with --stature)"},
+          {"fitness-test --age", "years", 17.0, 100.0,
+           "age on the test day (the tables begin at 17)"},
+          {"fitness-test --vo2max", "ml/(kg min)", 15.0, 95.0, "maximal oxygen uptake"},
+          {"fitness-test --strength-scale", "1", 0.2, 3.0,
+           "x the built-in dynamic strength of every joint"},
+      });
+  return ranges;
+}
+
+Subcommand addFitnessTestCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<FitnessTestCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "fitness-test",
+      "A person's Army fitness test: each event a predicted motion within dynamic strength, "
+      "verified in the forward simulator and scored on the published tables");
+  command->add_option("--sex", o->sex, "male or female (with --percentile, or alone)");
+  command->add_option("--percentile", o->percentile, "reference body: 5, 50 or 95")
+      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --percentile"));
+  command->add_option("--stature", o->stature_m, "stature, m (with --mass)")
+      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --stature"));
+  command->add_option("--mass", o->mass_kg, "body mass, kg (with --stature)")
+      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --mass"));
+  command->add_option("--age", o->age_years, "age on the test day, years (default 25)")
+      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --age"));
+  command->add_option("--vo2max", o->vo2max_ml_kg_min, "maximal oxygen uptake, ml/(kg min)")
+      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --vo2max"));
+  command
+      ->add_option("--strength-scale", o->strength_scale,
+                   "x the built-in dynamic strength of every joint (default 1)")
+      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --strength-scale"));
+  command->add_option("--version", o->version,
+                      "aft (the Army Fitness Test of June 2025; default) or acft-2020");
+  command->add_option("--standard", o->standard,
+                      "general (by sex and age; default) or combat (aft: the male scale)");
+  command->add_option("--events", o->events,
+                      "comma-separated events to run (default: every event dhsim predicts: "
+                      "plank, two_mile_run)");
+  command->add_option("--scenario", o->scenario,
+                      "scenario file: the person, test, standard, events and weather "
+                      "(studies/fitness_test/fitness_test_scenario.h); the flags override it");
+  command->add_option("--cache", o->cache_dir,
+                      "folder of solved gaits reused across runs (default "
+                      "$XDG_CACHE_HOME/dhsim/gaits or ~/.cache/dhsim/gaits)");
+  command->add_option("--out", o->out_dir, "results folder: one folder per event and summary.json")
+      ->required();
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addNoReportFlag(command, o->report);
+  return {command, [o](std::ostream& out, std::ostream& err) {
+            return runFitnessTestCommand(*o, out, err);
+          }};
 }
 
 }  // namespace dhsim::studies

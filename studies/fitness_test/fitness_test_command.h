@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 #include <vector>
+#include "models/field_range.h"
+#include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
@@ -15,8 +17,8 @@ struct FitnessTestCommandOptions {
   std::optional<std::string> sex;
   std::optional<int> percentile;
   std::optional<double> stature_m, mass_kg;
-  /// A scenario file (studies/fitness_test/fitness_test_scenario.h); the flags below override it. Without
-  /// one and without a flag: age 25, strength scale 1, the aft and its general standard.
+  /// A scenario file (studies/fitness_test/fitness_test_scenario.h); the flags below override it.
+  /// Without one and without a flag: age 25, strength scale 1, the aft and its general standard.
   std::optional<std::string> scenario;
   std::optional<double> age_years;
   std::optional<double> vo2max_ml_kg_min;
@@ -40,5 +42,11 @@ const std::vector<std::string>& predictedFitnessEvents();
 /// solve failed (summary.json with status and message only), 2 for bad input (no files).
 int runFitnessTestCommand(const FitnessTestCommandOptions& options, std::ostream& out,
                           std::ostream& err);
+
+/// The documented ranges of the numeric flags of `dhsim fitness-test` ("fitness-test --flag").
+const models::FieldRanges& fitnessTestFlagRanges();
+
+/// Adds `dhsim fitness-test` with its flags to the command line `dhsim`.
+Subcommand addFitnessTestCommand(CLI::App& dhsim);
 
 }  // namespace dhsim::studies

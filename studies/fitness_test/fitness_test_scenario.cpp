@@ -4,7 +4,7 @@
 
 #include "physiology/scenario_reader.h"
 #include "studies/common/scenario_fields.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
 

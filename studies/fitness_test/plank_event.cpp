@@ -7,7 +7,8 @@
 #include "engine/multibody/multibody_twin.h"
 #include "engine/optimal_control/collocation.h"
 #include "physiology/endurance.h"
-#include "studies/fitness_test/event_posture.h"
+#include "studies/common/floor_posture.h"
+#include "studies/fitness_test/event_motion.h"
 
 namespace dhsim::studies {
 namespace {

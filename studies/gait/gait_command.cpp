@@ -1,5 +1,11 @@
 #include "studies/gait/gait_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,15 +18,15 @@
 #include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
 #include "studies/common/body_flags.h"
+#include "studies/common/motion_measures.h"
+#include "studies/common/result_folder.h"
+#include "studies/common/scenario_fields.h"
 #include "studies/gait/gait_analysis.h"
 #include "studies/gait/gait_plots.h"
 #include "studies/gait/gait_problem.h"
 #include "studies/gait/gait_scenario.h"
 #include "studies/gait/gait_verification.h"
-#include "studies/common/input_ranges.h"
-#include "studies/common/motion_measures.h"
-#include "studies/common/result_folder.h"
-#include "studies/common/scenario_fields.h"
+#include "studies/report/result_report.h"
 
 namespace dhsim::studies {
 namespace {
@@ -75,7 +81,7 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
   std::optional<ResultFolder> result_folder;
   if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim gait", err)) return code;
   ResultFolder& folder = *result_folder;
-  if (o.report) folder.writeReportOnCommit(err);
+  if (o.report) writeReportOnCommit(folder, err);
   nlohmann::json summary;
   try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
@@ -182,6 +188,36 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
   } catch (const std::exception& e) {
     return sealFailedRun(folder, summary, e.what(), "dhsim gait", err);
   }
+}
+
+Subcommand addGaitCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<GaitCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "gait",
+      "Predictive walking: a periodic gait of the avatar with foot contact, minimum metabolic "
+      "cost of transport by direct collocation, verified over three strides in the forward "
+      "simulator");
+  command->add_option("--scenario", o->scenario,
+                      "gait scenario YAML file, or a built-in: walk (50th-percentile male, "
+                      "1.34 m/s, level, hard ground; default), loaded-walk (with a 30 kg "
+                      "backpack)");
+  command->add_option("--sex", o->sex, "male or female (with --percentile, or alone)");
+  command->add_option("--percentile", o->percentile, "reference body: 5, 50 or 95");
+  command->add_option("--stature", o->stature_m, "stature, m (with --mass)");
+  command->add_option("--mass", o->mass_kg, "body mass, kg (with --stature)");
+  command->add_option("--speed", o->speed_m_s, "average walking or running speed, m/s, (0, 6]");
+  command->add_option("--load", o->load_kg, "carried load, kg, [0, 100]");
+  command->add_option("--grade", o->grade_pct, "ground grade, %, [-45, 45], uphill positive");
+  command->add_option("--terrain", o->terrain, "hard or soft");
+  command
+      ->add_option("--out", o->out_dir,
+                   "results folder: solution.sto, grf.sto, metabolic.sto, motion.glb, "
+                   "verification.json, plots, summary.json")
+      ->required();
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runGaitCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

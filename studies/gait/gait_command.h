@@ -5,11 +5,12 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
 struct GaitCommandOptions {
-  bool report = true;  ///< writes report.html with the result (--no-report: does not)
+  bool report = true;             ///< writes report.html with the result (--no-report: does not)
   std::string scenario = "walk";  ///< file path or a built-in name (walk, loaded-walk)
   std::optional<std::string> sex;
   std::optional<int> percentile;
@@ -26,5 +27,8 @@ struct GaitCommandOptions {
 /// (summary.json says why and names the worst constraint; no solution files), 2 bad input (no
 /// files).
 int runGaitCommand(const GaitCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// Adds `dhsim gait` with its flags to the command line `dhsim`.
+Subcommand addGaitCommand(CLI::App& dhsim);
 
 }  // namespace dhsim::studies

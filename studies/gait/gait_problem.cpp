@@ -8,7 +8,8 @@
 #include "engine/multibody/multibody_twin.h"
 #include "models/joint_strength.h"
 #include "physiology/joint_group.h"
-#include "studies/fitness_test/event_posture.h"
+#include "studies/common/equipment_spec.h"
+#include "studies/common/floor_posture.h"
 #include "studies/common/motion_measures.h"
 #include "studies/common/scenario_fields.h"
 

@@ -9,7 +9,6 @@
 #include "models/joint_strength.h"
 #include "physiology/joint_group.h"
 #include "studies/common/content_hash.h"
-#include "studies/common/input_ranges.h"
 #include "studies/common/scenario_fields.h"
 
 namespace dhsim::studies {
@@ -42,6 +41,45 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 }
 
 }  // namespace
+
+const models::FieldRanges& gaitScenarioRanges() {
+  static const models::FieldRanges ranges(
+      "gait scenario (dhsim gait --scenario)",
+      withSolverSection({
+          {"speed", "m/s", 0.0, 6.0, "average forward speed, walking or running"},
+          {"grade", "%", -45.0, 45.0, "ground grade, uphill positive"},
+          {"terrain.stiffness", "N/m^2", 1e3, 1e9, "plane-strain modulus of the ground"},
+          {"terrain.dissipation", "s/m", 0.0, 50.0, "Hunt-Crossley dissipation"},
+          {"terrain.static_friction", "1", 0.0, 3.0, "static friction coefficient"},
+          {"terrain.dynamic_friction", "1", 0.0, 3.0, "dynamic friction coefficient"},
+          {"terrain.viscous_friction", "s/m", 0.0, 10.0, "viscous friction coefficient"},
+          {"terrain.transition_velocity", "m/s", 1e-4, 10.0, "Stribeck transition velocity"},
+          {"load.mass", "kg", 0.0, 100.0, "carried load"},
+          {"strength_scale.*", "1", 0.01, 3.0,
+           "strength of a joint group, x the person's unfatigued dynamic strength"},
+          {"mesh.intervals", "1", 1, 200, "collocation intervals of the simulated stride part"},
+          {"stride.min_duration", "s", 0.2, 5.0, "shortest stride"},
+          {"stride.max_duration", "s", 0.2, 5.0, "longest stride"},
+          {"goal.metabolic_weight", "kg m/J", 0.0, 1e6,
+           "weight of the metabolic cost of transport"},
+          {"goal.torque_rate_weight", "1", 0.0, 1e6, "weight of the torque-rate smoothness"},
+          {"goal.maintenance_heat", "W/(N m)", 0.0, 100.0, "maintenance heat per joint torque"},
+          {"goal.positive_work_efficiency", "1", 0.05, 1.0,
+           "muscle efficiency of positive joint work"},
+          {"goal.negative_work_efficiency", "1", 0.1, 5.0,
+           "muscle efficiency of negative joint work (its magnitude)"},
+          {"goal.age", "years", 10.0, 100.0, "age, for the basal rate"},
+          {"goal.smooth_abs_epsilon", "W or N m", 1e-8, 10.0, "smoothing of the absolute values"},
+          {"goal.residual_weight", "1/(N^2 s)", 1e-12, 1e12, "weight of the residual forces"},
+          {"goal.max_joint_speed", "rad/s or m/s", 0.1, 100.0, "bound on every free DOF's speed"},
+          {"goal.max_joint_acceleration", "rad/s^2 or m/s^2", 1.0, 1e5,
+           "bound on every free DOF's acceleration"},
+          {"verification.strides", "1", 1, 20, "strides replayed in the forward simulator"},
+          {"verification.feedback_frequency", "Hz", 0.1, 20.0, "PD bandwidth of the replay"},
+          {"verification.damping_ratio", "1", 0.05, 5.0, "PD damping ratio of the replay"},
+      }));
+  return ranges;
+}
 
 const std::vector<std::string>& gaitTerrainNames() {
   static const std::vector<std::string> names = {"hard", "soft"};

@@ -45,8 +45,9 @@
 #include <vector>
 
 #include "engine/multibody/system_options.h"
+#include "studies/common/avatar_choice.h"
 #include "studies/common/scenario_fields.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
 
@@ -127,5 +128,8 @@ std::string gaitSolutionKey(const GaitScenario& sc);
 /// Checks the values the command line may override (speed, load, grade, terrain), naming
 /// `field_prefix` + the field. Throws ScenarioError.
 void checkGaitScenario(const GaitScenario& sc, const std::string& field_prefix);
+
+/// The documented ranges of the scenario's numbers.
+const models::FieldRanges& gaitScenarioRanges();
 
 }  // namespace dhsim::studies

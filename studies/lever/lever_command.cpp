@@ -1,5 +1,11 @@
 #include "studies/lever/lever_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <Simbody.h>
 
 #include <cmath>
@@ -12,11 +18,12 @@
 #include "engine/simulation/gltf_export.h"
 #include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
-#include "studies/lever/lever_results.h"
-#include "studies/lever/lever_scenario.h"
 #include "studies/common/result_folder.h"
 #include "studies/common/solution_verification.h"
 #include "studies/common/time_series_plot.h"
+#include "studies/lever/lever_results.h"
+#include "studies/lever/lever_scenario.h"
+#include "studies/report/result_report.h"
 
 namespace dhsim::studies {
 namespace {
@@ -93,7 +100,7 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
   std::optional<ResultFolder> result_folder;
   if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim lever", err)) return code;
   ResultFolder& folder = *result_folder;
-  if (o.report) folder.writeReportOnCommit(err);
+  if (o.report) writeReportOnCommit(folder, err);
   nlohmann::json summary;
   try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
@@ -195,6 +202,42 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
   } catch (const std::exception& e) {
     return sealFailedRun(folder, summary, e.what(), "dhsim lever", err);
   }
+}
+
+const models::FieldRanges& leverFlagRanges() {
+  static const models::FieldRanges ranges(
+      "dhsim lever flags", {
+                               {"lever --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
+                               {"lever --intervals", "1", 1, 500, "collocation intervals"},
+                           });
+  return ranges;
+}
+
+Subcommand addLeverCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<LeverCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "lever",
+      "The lever pull in a vehicle cab: minimum-metabolic-energy motion by direct collocation, "
+      "verified by forward simulation");
+  command
+      ->add_option("--percentile", o->percentile,
+                   "50th-percentile male by default; 5, 50 or 95 (overrides the scenario)")
+      ->check(documentedRange(leverFlagRanges(), "lever --percentile"));
+  command->add_option("--scenario", o->scenario,
+                      "lever scenario YAML file (default: the built-in lever)");
+  command
+      ->add_option("--out", o->out_dir,
+                   "results folder: solution.sto, metabolic.sto, verification.json, motion.glb, "
+                   "PNG plots, scenario.yaml, summary.json")
+      ->required();
+  command
+      ->add_option("--intervals", o->intervals,
+                   "collocation intervals (overrides the scenario's motion.intervals)")
+      ->check(documentedRange(leverFlagRanges(), "lever --intervals"));
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runLeverCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

@@ -14,7 +14,6 @@
 #include "models/yaml_reader.h"
 #include "physiology/motion_demand.h"
 #include "physiology/person.h"
-#include "studies/common/input_ranges.h"
 #include "studies/common/motion_measures.h"
 #include "studies/common/scenario_fields.h"
 #include "studies/common/scenario_posture.h"
@@ -101,6 +100,33 @@ double solveHands(const engine::AvatarSystem& avatar, const std::vector<int>& fr
 }
 
 }  // namespace
+
+const models::FieldRanges& leverScenarioRanges() {
+  static const models::FieldRanges ranges(
+      "lever scenario (dhsim lever --scenario)",
+      withSolverSection({
+          {"avatar.percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
+          {"seat.posture.*", "deg (revolute), m (prismatic)", -1000.0, 1000.0,
+           "seated posture of a DOF added to the neutral"},
+          {"motion.duration", "s", 0.05, 60.0, "duration of the pull"},
+          {"motion.intervals", "1", 1, 500, "collocation intervals"},
+          {"handle.start", "m", -5.0, 5.0, "handle at the start, from the hip point, ground"},
+          {"handle.end", "m", -5.0, 5.0, "handle at the end, from the hip point, ground"},
+          {"handle.tolerance", "m", 0.0, 0.5, "allowed distance of the hand from the handle"},
+          {"handle.resistance", "N", 0.0, 2000.0, "force the handle resists with"},
+          {"wheel.position", "m", -5.0, 5.0, "steering-wheel grip, from the hip point, ground"},
+          {"wheel.tolerance", "m", 0.0, 0.5, "allowed distance of the hand from the wheel"},
+          {"goal.metabolic_weight", "1/J", 0.0, 1e6, "weight of the metabolic energy"},
+          {"goal.effort_weight", "1", 0.0, 1e6, "weight of the squared-torque effort"},
+          {"goal.displacement_weight", "1", 0.0, 1e6, "weight of the joint displacement"},
+          {"goal.torque_rate_weight", "1", 0.0, 1e6, "weight of the torque-rate smoothness"},
+          {"goal.maintenance_heat", "W/(N m)", 0.0, 100.0, "maintenance heat per joint torque"},
+          {"goal.basal_rate", "W", 0.0, 500.0, "basal metabolic rate"},
+          {"goal.age", "years", 10.0, 100.0, "age, for the basal rate"},
+          {"goal.smooth_abs_epsilon", "W or N m", 1e-8, 10.0, "smoothing of the absolute values"},
+      }));
+  return ranges;
+}
 
 double pathFraction(const std::string& time_law, double s) {
   s = std::clamp(s, 0.0, 1.0);

@@ -48,7 +48,7 @@
 #include "engine/simulation/trajectory.h"
 #include "models/body_dimensions.h"
 #include "studies/common/scenario_fields.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
 
@@ -129,5 +129,8 @@ LeverSetup buildLever(const LeverScenario& scenario, int percentile);
 /// Handle target at time t (s), in ground (m), for `setup`'s scenario.
 Eigen::Vector3d handleTarget_G_m(const LeverScenario& scenario, const Eigen::Vector3d& hip_G_m,
                                  double t_s);
+
+/// The documented ranges of the scenario's numbers.
+const models::FieldRanges& leverScenarioRanges();
 
 }  // namespace dhsim::studies

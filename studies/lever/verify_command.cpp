@@ -1,5 +1,11 @@
 #include "studies/lever/verify_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -7,10 +13,11 @@
 
 #include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
-#include "studies/lever/lever_results.h"
-#include "studies/lever/lever_scenario.h"
 #include "studies/common/result_folder.h"
 #include "studies/common/solution_verification.h"
+#include "studies/lever/lever_results.h"
+#include "studies/lever/lever_scenario.h"
+#include "studies/report/result_report.h"
 
 namespace dhsim::studies {
 namespace {
@@ -79,7 +86,7 @@ int runVerifyCommand(const VerifyCommandOptions& o, std::ostream& out, std::ostr
     j["solution_max_wheel_error_mm"] = 1000.0 * path.max_wheel_error_m;
 
     ResultFolder folder(dir.string(), ResultFolder::Mode::Update);
-    if (o.report) folder.writeReportOnCommit(err);
+    if (o.report) writeReportOnCommit(folder, err);
     folder.writeJson(o.open_loop ? "verification_open_loop.json" : "verification.json", j);
     folder.commit();
     out << j.dump(2) << "\n";
@@ -100,6 +107,20 @@ int runVerifyCommand(const VerifyCommandOptions& o, std::ostream& out, std::ostr
     err << "dhsim verify: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+Subcommand addVerifyCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<VerifyCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "verify",
+      "Replay a solution folder (dhsim lever) in the forward simulator and report the "
+      "tracking error");
+  command->add_option("--solution", o->solution_dir, "folder written by dhsim lever")->required();
+  command->add_flag("--open-loop", o->open_loop,
+                    "feedback gains zero: report how long the replay stays within 5 deg");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runVerifyCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

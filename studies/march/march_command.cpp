@@ -1,5 +1,11 @@
 #include "studies/march/march_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,15 +18,16 @@
 #include "engine/simulation/trajectory_io.h"
 #include "physiology/physiology_simulation.h"
 #include "studies/common/body_flags.h"
+#include "studies/common/result_folder.h"
+#include "studies/common/time_series_plot.h"
 #include "studies/gait/gait_analysis.h"
 #include "studies/gait/gait_library.h"
 #include "studies/gait/gait_problem.h"
 #include "studies/gait/gait_verification.h"
 #include "studies/march/march_scenario.h"
 #include "studies/march/march_study.h"
+#include "studies/report/result_report.h"
 #include "studies/timeline/physiology_results.h"
-#include "studies/common/result_folder.h"
-#include "studies/common/time_series_plot.h"
 
 namespace dhsim::studies {
 namespace {
@@ -357,7 +364,7 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
   std::optional<ResultFolder> result_folder;
   if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim march", err)) return code;
   ResultFolder& folder = *result_folder;
-  if (o.report) folder.writeReportOnCommit(err);
+  if (o.report) writeReportOnCommit(folder, err);
   nlohmann::json summary = {{"scenario", sc.name}};
   try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
@@ -426,6 +433,46 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
   } catch (const std::exception& e) {
     return sealFailedRun(folder, summary, e.what(), "dhsim march", err);
   }
+}
+
+const models::FieldRanges& marchFlagRanges() {
+  static const models::FieldRanges ranges(
+      "dhsim march flags", {
+                               {"march --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
+                               {"march --stature", "m", 1.0, 2.3, "stature (with --mass)"},
+                               {"march --mass", "kg", 20.0, 250.0, "body mass (with --stature)"},
+                           });
+  return ranges;
+}
+
+Subcommand addMarchCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<MarchCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "march",
+      "A march: hours of loaded walking in which the predicted gait, the physiology and muscle "
+      "fatigue act on one another (the gait re-solved as strength fades)");
+  command->add_option("--scenario", o->scenario,
+                      "march scenario YAML file, or a built-in: hot-march (4 h at 1.34 m/s with "
+                      "30 kg in 32 C; default), road-march (19.3 km with 15.9 kg, self-paced)");
+  command->add_option("--sex", o->sex, "male or female (with --percentile, or alone)");
+  command->add_option("--percentile", o->percentile, "reference body: 5, 50 or 95")
+      ->check(documentedRange(marchFlagRanges(), "march --percentile"));
+  command->add_option("--stature", o->stature_m, "stature, m (with --mass)")
+      ->check(documentedRange(marchFlagRanges(), "march --stature"));
+  command->add_option("--mass", o->mass_kg, "body mass, kg (with --stature)")
+      ->check(documentedRange(marchFlagRanges(), "march --mass"));
+  command->add_option("--cache", o->cache_dir,
+                      "folder of solved gaits reused across runs (default "
+                      "$XDG_CACHE_HOME/dhsim/gaits or ~/.cache/dhsim/gaits)");
+  command
+      ->add_option("--out", o->out_dir,
+                   "results folder: march.sto, physiology.sto, gaits/, motion.glb, plots, "
+                   "summary.json")
+      ->required();
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runMarchCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

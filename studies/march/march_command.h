@@ -1,10 +1,12 @@
 #pragma once
-// `dhsim march`: the march study (studies/march/march_study.h) on a scenario file or a built-in one,
-// written to a results folder.
+// `dhsim march`: the march study (studies/march/march_study.h) on a scenario file or a built-in
+// one, written to a results folder.
 
 #include <optional>
 #include <ostream>
 #include <string>
+#include "models/field_range.h"
+#include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
@@ -28,5 +30,11 @@ struct MarchCommandOptions {
 /// a solver or integrator failure: summary.json with status and message only), 2 for bad input
 /// (no files).
 int runMarchCommand(const MarchCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// The documented ranges of the numeric flags of `dhsim march` ("march --flag").
+const models::FieldRanges& marchFlagRanges();
+
+/// Adds `dhsim march` with its flags to the command line `dhsim`.
+Subcommand addMarchCommand(CLI::App& dhsim);
 
 }  // namespace dhsim::studies

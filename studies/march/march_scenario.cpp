@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "physiology/scenario_reader.h"
-#include "studies/common/input_ranges.h"
 #include "studies/common/scenario_fields.h"
 
 namespace dhsim::studies {
@@ -80,6 +79,53 @@ physiology::Person readPerson(const ScenarioReader& r, const YAML::Node& node,
 }
 
 }  // namespace
+
+const models::FieldRanges& marchScenarioRanges() {
+  static const models::FieldRanges ranges(
+      "march scenario (dhsim march --scenario; person and environment as in the physiology "
+      "scenario)",
+      {
+          {"load.mass", "kg", 0.0, 100.0, "carried load"},
+          {"route[].distance_km", "km", 0.01, 500.0, "length of a segment"},
+          {"route[].duration_min", "min", 0.1, 4320.0, "walking time of a segment"},
+          {"route[].grade_pct", "%", -30.0, 30.0, "grade of a segment, uphill positive"},
+          {"pace.speed_m_s", "m/s", 0.3, 2.5, "fixed walking speed"},
+          {"pace.vo2max_pct", "%", 10.0, 100.0,
+           "self-paced: the fastest speed costing at most this share of VO2max"},
+          {"pace.heart_rate_bpm", "bpm", 60.0, 220.0,
+           "self-paced: the fastest speed at most at this heart rate (Swain et al. 1998)"},
+          {"pace.finish_in_min", "min", 1.0, 4320.0, "walking time to cover a segment in"},
+          {"rests.every_min", "min", 1.0, 1440.0, "walking time between rests"},
+          {"rests.duration_min", "min", 0.5, 1440.0, "length of each rest"},
+          {"rests[].at_min", "min", 0.0, 4320.0, "march time at which a rest starts"},
+          {"rests[].duration_min", "min", 0.5, 1440.0, "length of a rest"},
+          {"drinking.every_min", "min", 1.0, 1440.0, "time between drinks"},
+          {"drinking.volume_L", "L", 0.0, 2.0, "volume of each drink"},
+          {"drinking.at[].at_min", "min", 0.0, 4320.0, "march time of a drink"},
+          {"drinking.at[].volume_L", "L", 0.0, 2.0, "volume of a drink"},
+          {"drinking.replace_losses.every_min", "min", 1.0, 1440.0,
+           "time between drinks that replace losses"},
+          {"drinking.replace_losses.tolerated_deficit_L", "L", 0.0, 5.0,
+           "water deficit left unreplaced"},
+          {"drinking.replace_losses.max_volume_L", "L", 0.0, 2.0, "largest drink"},
+          {"environment_changes[].at_min", "min", 0.0, 4320.0, "march time of a change"},
+          {"limits.core_temp_C", "C", 37.5, 42.0, "core temperature that ends the march"},
+          {"limits.body_mass_loss_pct", "%", 0.5, 10.0, "dehydration that ends the march"},
+          {"limits.heart_rate_margin_bpm", "bpm", 0.0, 30.0,
+           "heart rate this close to its maximum ..."},
+          {"limits.heart_rate_hold_min", "min", 0.0, 60.0, "... for this long ends the march"},
+          {"limits.min_speed_m_s", "m/s", 0.2, 2.0, "slowest self-paced speed before giving up"},
+          {"gait.intervals", "1", 4, 60, "collocation intervals of each gait"},
+          {"gait.resolve_capacity_drop", "1", 0.005, 0.5,
+           "fall of a residual capacity that re-solves the gait"},
+          {"gait.speed_step_m_s", "m/s", 0.01, 0.5, "self-paced speeds are multiples of this"},
+          {"gait.max_iterations", "1", 10, 100000, "Ipopt's iteration limit of each gait solve"},
+          {"person.percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
+          {"person.strength_scale", "1", 0.2, 3.0,
+           "unfatigued strength, x the built-in dynamic strength"},
+      });
+  return ranges;
+}
 
 double pandolfTerrainFactor(const std::string& terrain) {
   return terrain == "soft" ? 2.1 : 1.0;

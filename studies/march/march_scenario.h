@@ -137,4 +137,7 @@ void checkMarchScenario(const MarchScenario& sc);
 /// (blacktop), soft 2.1 (loose sand) (Pandolf et al. 1977).
 double pandolfTerrainFactor(const std::string& terrain);
 
+/// The documented ranges of the scenario's numbers.
+const models::FieldRanges& marchScenarioRanges();
+
 }  // namespace dhsim::studies

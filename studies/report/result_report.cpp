@@ -320,4 +320,13 @@ std::string writeResultReport(const std::string& dir, const std::string& name) {
   return path;
 }
 
+void writeReportOnCommit(ResultFolder& folder, std::ostream& warnings) {
+  folder.writeOnCommit(
+      "report.html",
+      [](const std::string& partial_dir, const std::string& name) {
+        writeResultReport(partial_dir, name);
+      },
+      warnings);
+}
+
 }  // namespace dhsim::studies

@@ -5,7 +5,8 @@
 //
 //   - the summary (summary.json) as tables, names as the summary writes them, units from the
 //     names' suffixes, numbers rounded for reading;
-//   - each motion (studies/report/report_motions.h) in a 3D viewer with play/pause, speed and a time
+//   - each motion (studies/report/report_motions.h) in a 3D viewer with play/pause, speed and a
+//   time
 //     scrubber, beside the time series whose cursor follows it;
 //   - every plot of the folder and its subfolders, the SVG where there is one, else the PNG;
 //   - for a sweep: the table of its cases (sortable, each case linked to its own report) and the
@@ -14,7 +15,10 @@
 // Plots and glb files are embedded (base64), as are the viewer's script and style, so the page
 // is one file that can be moved or mailed alone; its file links are relative to the folder.
 
+#include <ostream>
 #include <string>
+
+#include "studies/common/result_folder.h"
 
 namespace dhsim::studies {
 
@@ -26,5 +30,9 @@ std::string resultReportHtml(const std::string& dir, const std::string& name = "
 
 /// Writes resultReportHtml(dir, name) to dir/report.html atomically; returns that path.
 std::string writeResultReport(const std::string& dir, const std::string& name = "");
+
+/// Has `folder` write its report.html as it is committed (ResultFolder::writeOnCommit); a page
+/// that cannot be written is a warning on `warnings`.
+void writeReportOnCommit(ResultFolder& folder, std::ostream& warnings);
 
 }  // namespace dhsim::studies

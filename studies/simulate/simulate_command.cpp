@@ -1,5 +1,11 @@
 #include "studies/simulate/simulate_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <Simbody.h>
 
 #include <cmath>
@@ -14,6 +20,7 @@
 #include "models/avatar_scaling.h"
 #include "studies/common/result_folder.h"
 #include "studies/common/scenario_posture.h"
+#include "studies/report/result_report.h"
 #include "studies/simulate/simulation_scenario.h"
 
 namespace dhsim::studies {
@@ -69,7 +76,7 @@ int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::
     avatar.setExternalLoads(loads);
 
     ResultFolder folder(o.out_dir);
-    if (o.report) folder.writeReportOnCommit(err);
+    if (o.report) writeReportOnCommit(folder, err);
     nlohmann::json j;
     j["scenario"] = sc.name;
     j["source"] = sc.source;
@@ -152,6 +159,26 @@ int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::
     err << "dhsim simulate: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+Subcommand addSimulateCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<SimulateCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "simulate",
+      "Forward-simulate a scenario (avatar, equipment, contact, controller, integrator)");
+  command
+      ->add_option("--scenario", o->scenario,
+                   "scenario YAML file, or a built-in scenario: stand (quiet standing, 5 s), drop "
+                   "(a passive fall)")
+      ->required();
+  command
+      ->add_option("--out", o->out_dir,
+                   "results folder: states.sto, forces.sto, motion.glb, summary.json")
+      ->required();
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runSimulateCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

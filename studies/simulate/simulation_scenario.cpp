@@ -4,11 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "models/avatar_description.h"
-#include "models/avatar_model.h"
-#include "models/avatar_scaling.h"
 #include "models/yaml_reader.h"
-#include "studies/common/input_ranges.h"
 
 namespace dhsim::studies {
 namespace {
@@ -91,6 +87,54 @@ std::map<std::string, double> readValues(const Reader& r, const YAML::Node& node
 
 }  // namespace
 
+const models::FieldRanges& simulationScenarioRanges() {
+  static const models::FieldRanges ranges(
+      "forward-simulation scenario (dhsim simulate --scenario)",
+      {
+          {"equipment[].mass", "kg", 0.01, 200.0, "mass of a rigid item"},
+          {"equipment[].offset", "m", -2.0, 2.0, "item's centre of mass from its point"},
+          {"equipment[].size", "m", 0.0, 2.0, "edges of the item's uniform box"},
+          {"loads[].time", "s", 0.0, 86400.0, "sample times of a time-varying load"},
+          {"loads[].force", "N", -1e5, 1e5, "force at the point, ground axes"},
+          {"loads[].moment", "N m", -1e4, 1e4, "moment on the point's segment, ground axes"},
+          {"contact.sphere_radius", "m", 1e-3, 0.2, "radius of each contact sphere"},
+          {"contact.stiffness", "N/m^2", 1e3, 1e10, "plane-strain modulus of the contact"},
+          {"contact.dissipation", "s/m", 0.0, 100.0, "Hunt-Crossley dissipation"},
+          {"contact.static_friction", "1", 0.0, 5.0, "static friction coefficient"},
+          {"contact.dynamic_friction", "1", 0.0, 5.0, "dynamic friction coefficient"},
+          {"contact.viscous_friction", "s/m", 0.0, 100.0, "viscous friction coefficient"},
+          {"contact.transition_velocity", "m/s", 1e-5, 1.0,
+           "slip speed at which friction is fully developed"},
+          {"passive.stop_frequency", "Hz", 0.1, 1000.0, "natural frequency of the joint stops"},
+          {"passive.stop_width", "rad", 1e-4, 1.0,
+           "width of the stops' rise (m for prismatic joints)"},
+          {"passive.damping_frequency", "Hz", 0.01, 1000.0, "frequency of the passive damping"},
+          {"passive.damping_ratio", "1", 0.0, 100.0, "damping ratio of the passive joints"},
+          {"initial.height_offset", "m", -1.0, 2.0, "pelvis raised above the standing posture"},
+          {"initial.posture.*", "deg (revolute), m (prismatic)", -1000.0, 1000.0,
+           "initial joint value added to the neutral (also within the joint's limits unless "
+           "initial.beyond_limits)"},
+          {"initial.speeds.*", "deg/s (revolute), m/s (prismatic)", -1e4, 1e4,
+           "initial joint speed"},
+          {"controller.frequency", "Hz", 0.01, 100.0, "closed-loop natural frequency of the PD"},
+          {"controller.damping_ratio", "1", 0.01, 100.0, "closed-loop damping ratio of the PD"},
+          {"controller.support_gain", "1", 0.0, 100.0,
+           "gain multiplier of the joints that carry the body"},
+          {"simulation.duration", "s", 1e-3, 86400.0, "simulated time"},
+          {"simulation.accuracy", "1", 1e-10, 0.1, "relative accuracy of the integrator"},
+          {"simulation.fixed_step", "s", 1e-7, 0.1,
+           "step of semi-explicit-euler (at most 1e8 steps in all)"},
+          {"simulation.max_step", "s", 1e-7, 10.0, "largest step of the error-controlled ones"},
+          {"simulation.report_interval", "s", 1e-5, 60.0,
+           "time between reported states (at most 1e6 reports in all)"},
+          {"simulation.fall_height", "m", -10.0, 3.0,
+           "the run ends when the hip point falls below this height"},
+          {"simulation.saturation_limit", "s", 1e-3, 1e6,
+           "the run ends when an actuator has been saturated this long"},
+      });
+  return ranges;
+}
+
 Eigen::Vector3d LoadSpec::at(const std::vector<double>& time_s,
                              const std::vector<Eigen::Vector3d>& values, double t) {
   if (time_s.empty() || t <= time_s.front()) return values.front();
@@ -99,94 +143,6 @@ Eigen::Vector3d LoadSpec::at(const std::vector<double>& time_s,
       static_cast<size_t>(std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin());
   const double s = (t - time_s[hi - 1]) / (time_s[hi] - time_s[hi - 1]);
   return (1.0 - s) * values[hi - 1] + s * values[hi];
-}
-
-std::string builtinScenarioPath(const std::string& name) {
-  const std::filesystem::path path = std::filesystem::path(DHSIM_SCENARIOS_DIR) / (name + ".yaml");
-  return name.find('/') == std::string::npos && std::filesystem::exists(path) ? path.string() : "";
-}
-
-AvatarChoice readAvatarChoice(const std::string& file, const YAML::Node& avatar) {
-  const Reader r(file, &avatarSectionRanges());
-  const YAML::Node node = avatar ? avatar : YAML::Node(YAML::NodeType::Map);
-  AvatarChoice out;
-  r.checkKeys(node, "avatar", {"model", "hands", "sex", "percentile", "stature", "mass"});
-  if (YAML::Node m = r.child(node, "avatar", "model", false))
-    out.model_path = r.text(m, "avatar.model");
-  if (YAML::Node h = r.child(node, "avatar", "hands", false))
-    out.hands = r.boolean(h, "avatar.hands");
-  const YAML::Node sex = r.child(node, "avatar", "sex", false),
-                   pct = r.child(node, "avatar", "percentile", false),
-                   stature = r.child(node, "avatar", "stature", false),
-                   mass = r.child(node, "avatar", "mass", false);
-  if (out.model_path && out.hands) r.fail("avatar.hands", "applies to the built-in model only");
-  models::Sex s = models::Sex::Male;
-  try {
-    if (sex) s = models::parseSex(r.text(sex, "avatar.sex"), "avatar.sex");
-    if (bool(stature) != bool(mass)) r.fail("avatar", "stature and mass go together");
-    if (stature) {
-      if (pct) r.fail("avatar.percentile", "conflicts with stature and mass");
-      models::BodyDimensions body{s, r.number(stature, "avatar.stature"),
-                                  r.number(mass, "avatar.mass")};
-      models::validateBodyDimensions(body);
-      out.body = body;
-    } else if (pct || sex || !out.model_path) {
-      out.body = models::presetBody(s, pct ? r.integer(pct, "avatar.percentile") : 50);
-    }
-  } catch (const std::invalid_argument& e) {
-    r.fail("avatar", e.what());
-  }
-  return out;
-}
-
-YAML::Node loadScenarioYaml(const std::string& path, const std::string& builtins) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ScenarioError(path + ": cannot open the file (built-in scenarios: " + builtins + ")");
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(path + ": not valid YAML: " + e.what());
-  }
-  if (!root.IsMap()) Reader(path).fail("(top level)", "expected a mapping");
-  return root;
-}
-
-std::shared_ptr<const models::AvatarModel> buildAvatarModel(const AvatarChoice& choice) {
-  const std::string path = choice.model_path.value_or(models::builtinAvatarPath(choice.hands));
-  const models::AvatarDescription description = models::loadAvatarDescription(path);
-  return std::make_shared<const models::AvatarModel>(
-      models::scaleAvatar(description, description.body ? std::nullopt : choice.body));
-}
-
-engine::EquipmentItem placeEquipment(const models::AvatarModel& model, const EquipmentSpec& spec,
-                                     const std::string& source) {
-  const int seg = model.findSegment(spec.segment);
-  if (seg < 0)
-    throw ScenarioError(source + ": equipment (" + spec.name + ").segment: unknown segment '" +
-                        spec.segment + "'");
-  const int point = model.findPoint(spec.point);
-  if (point < 0)
-    throw ScenarioError(source + ": equipment (" + spec.name + ").point: unknown point '" +
-                        spec.point + "'");
-  const Eigen::VectorXd q0 = model.neutralPosture();
-  const Eigen::Vector3d c_G =
-      model.framePose(q0, model.points()[point].frame) * model.points()[point].position_m +
-      spec.offset_m;
-  const Eigen::Isometry3d X_GF = model.framePose(q0, model.segments()[seg].frame);
-  const Eigen::Vector3d& b = spec.size_m;
-  Eigen::Matrix3d box_G = Eigen::Matrix3d::Zero();
-  box_G.diagonal() << b.y() * b.y() + b.z() * b.z(), b.x() * b.x() + b.z() * b.z(),
-      b.x() * b.x() + b.y() * b.y();
-  box_G *= spec.mass_kg / 12.0;
-  engine::EquipmentItem item;
-  item.name = spec.name;
-  item.segment = spec.segment;
-  item.mass_kg = spec.mass_kg;
-  item.com_m = X_GF.inverse() * c_G;
-  item.inertia_kg_m2 = X_GF.linear().transpose() * box_G * X_GF.linear();
-  item.size_m = spec.size_m;
-  return item;
 }
 
 SimulationScenario loadScenario(const std::string& path_or_name) {

@@ -26,43 +26,23 @@
 
 #include <Eigen/Core>
 #include <map>
-#include <memory>
-#include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "engine/multibody/system_options.h"
 #include "engine/simulation/simulator.h"
-#include "models/body_dimensions.h"
-
-namespace YAML {
-class Node;
-}
-namespace dhsim::models {
-class AvatarModel;
-}
+#include "models/field_range.h"
+#include "studies/common/avatar_choice.h"
+#include "studies/common/equipment_spec.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
 
-/// A malformed or non-physical scenario. what() names the file, the field and the value.
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// Most rows a forward simulation reports (duration / report_interval), before it starts.
+constexpr double kMaxReportedStates = 1e6;
 
-struct AvatarChoice {
-  std::optional<std::string> model_path;
-  bool hands = false;
-  std::optional<models::BodyDimensions> body;  ///< absent for an already scaled model file
-};
-
-struct EquipmentSpec {
-  std::string name, segment, point;
-  double mass_kg = 0.0;
-  Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();  ///< from `point`, ground axes, neutral
-  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();    ///< uniform box
-};
+/// Most integration steps of the fixed-step integrator (duration / fixed_step).
+constexpr double kMaxFixedSteps = 1e8;
 
 /// A load at a named point: constant (one sample, no times) or piecewise linear in time.
 struct LoadSpec {
@@ -99,29 +79,10 @@ struct SimulationScenario {
   engine::SimulationOptions simulation;
 };
 
+/// The documented ranges of the scenario's numbers.
+const models::FieldRanges& simulationScenarioRanges();
+
 /// Reads a scenario file, or a built-in scenario by name ("stand", "drop"). Throws ScenarioError.
 SimulationScenario loadScenario(const std::string& path_or_name);
-
-/// Path of a built-in scenario, or "" if `name` is none.
-std::string builtinScenarioPath(const std::string& name);
-
-/// The top-level mapping of a scenario file. Throws ScenarioError naming `path` when it cannot be
-/// opened (the message lists `builtins`, the built-in scenario names), is not YAML or not a
-/// mapping.
-YAML::Node loadScenarioYaml(const std::string& path, const std::string& builtins);
-
-/// The `avatar:` section of scenario file `file` ({sex, percentile} | {sex, stature, mass} |
-/// {model: FILE} [, hands]); an absent node is the 50th-percentile male. Throws ScenarioError.
-AvatarChoice readAvatarChoice(const std::string& file, const YAML::Node& avatar);
-
-/// An item placed in the standing neutral posture (its centre of mass at spec.point + offset, a
-/// uniform box), expressed in its segment's frame. Throws ScenarioError naming `source`, the item
-/// and an unknown segment or point.
-engine::EquipmentItem placeEquipment(const models::AvatarModel& model, const EquipmentSpec& spec,
-                                     const std::string& source);
-
-/// The scaled model of a choice: its file (or the built-in santos55 / santos105_hands) scaled to
-/// its body, unless the file is already scaled.
-std::shared_ptr<const models::AvatarModel> buildAvatarModel(const AvatarChoice& choice);
 
 }  // namespace dhsim::studies

@@ -1,5 +1,11 @@
 #include "studies/sweep/sweep_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -8,8 +14,8 @@
 #include <functional>
 #include <thread>
 
+#include "studies/common/scenario_file.h"
 #include "studies/report/result_report.h"
-#include "studies/simulate/simulation_scenario.h"
 #include "studies/sweep/sweep_mpi.h"
 #include "studies/sweep/sweep_plots.h"
 #include "studies/sweep/sweep_runner.h"
@@ -166,6 +172,32 @@ int runSweepCommand(const SweepCommandOptions& options, std::ostream& out, std::
     return 1;
   }
   return writeTable(options, sweep, layout, results, out, err);
+}
+
+const models::FieldRanges& sweepFlagRanges() {
+  static const models::FieldRanges ranges("dhsim sweep flags",
+                                          {
+                                              {"sweep --jobs", "1", 1, 1024, "cases run at once"},
+                                          });
+  return ranges;
+}
+
+Subcommand addSweepCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<SweepCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "sweep",
+      "A study over the cases of a sweep file (avatars x equipment x conditions) on a pool of "
+      "worker processes: sweep.csv and sweep.json, one row per case");
+  command->add_option("--scenario", o->sweep_file, "sweep file (studies/sweep/sweep_file.h)")
+      ->required();
+  command->add_option("--out", o->out_dir, "sweep folder: cases/, sweep.csv, sweep.json")->required();
+  command->add_option("--jobs", o->jobs, "cases run at once (default: the cores)")
+      ->check(documentedRange(sweepFlagRanges(), "sweep --jobs"));
+  command->add_flag("--resume", o->resume, "run only the cases not yet complete in --out");
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runSweepCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

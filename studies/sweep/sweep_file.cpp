@@ -6,7 +6,7 @@
 #include <set>
 
 #include "models/yaml_reader.h"
-#include "studies/simulate/simulation_scenario.h"
+#include "studies/common/scenario_file.h"
 
 namespace dhsim::studies {
 namespace {

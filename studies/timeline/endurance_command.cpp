@@ -1,5 +1,11 @@
 #include "studies/timeline/endurance_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -8,7 +14,6 @@
 
 #include "physiology/endurance.h"
 #include "physiology/joint_group.h"
-#include "studies/common/input_ranges.h"
 
 namespace dhsim::studies {
 namespace {
@@ -39,7 +44,7 @@ WorkRest parseWorkRest(const std::string& text) {
   wr.rest_s = parseSeconds(text.substr(comma + 1), text, "REST_S");
   for (const auto& [name, value] : {std::pair{"work", wr.work_s}, std::pair{"rest", wr.rest_s}}) {
     const std::string violation =
-        commandLineRanges().violation(std::string("endurance --rest ") + name, value);
+        enduranceFlagRanges().violation(std::string("endurance --rest ") + name, value);
     if (!violation.empty()) {
       throw std::invalid_argument("--rest = '" + text +
                                   "': " + (std::string(name) == "work" ? "WORK_S " : "REST_S ") +
@@ -103,6 +108,37 @@ int runEnduranceCommand(const EnduranceCommandOptions& o, std::ostream& out, std
     err << "dhsim endurance: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+const models::FieldRanges& enduranceFlagRanges() {
+  static const models::FieldRanges ranges(
+      "dhsim endurance flags",
+      {
+          {"endurance --load", "1", 1e-6, 1.0, "target load, fraction of strength"},
+          {"endurance --rest work", "s", 0.1, 86400.0, "hold time of an intermittent task"},
+          {"endurance --rest rest", "s", 0.0, 86400.0, "rest time of an intermittent task"},
+      });
+  return ranges;
+}
+
+Subcommand addEnduranceCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<EnduranceCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "endurance",
+      "Predicted endurance time, s, of an isometric hold (three-compartment fatigue model)");
+  command
+      ->add_option("--joint", o->joint,
+                   "joint group: ankle, knee, hip, trunk, shoulder, elbow or hand")
+      ->required();
+  command->add_option("--load", o->load, "target load, fraction of maximum strength, (0, 1]")
+      ->required()
+      ->check(documentedRange(enduranceFlagRanges(), "endurance --load"));
+  command->add_option(
+      "--rest", o->rest,
+      "WORK_S,REST_S: intermittent task, hold WORK_S seconds then rest REST_S seconds");
+  command->add_flag("--json", o->json, "print one JSON object");
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runEnduranceCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

@@ -4,6 +4,8 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include "models/field_range.h"
+#include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
@@ -17,5 +19,11 @@ struct EnduranceCommandOptions {
 /// Runs the command; returns the process exit code (0 ok, 2 bad input, 1 other failure).
 int runEnduranceCommand(const EnduranceCommandOptions& options, std::ostream& out,
                         std::ostream& err);
+
+/// The documented ranges of the numeric flags of `dhsim endurance` ("endurance --flag").
+const models::FieldRanges& enduranceFlagRanges();
+
+/// Adds `dhsim endurance` with its flags to the command line `dhsim`.
+Subcommand addEnduranceCommand(CLI::App& dhsim);
 
 }  // namespace dhsim::studies

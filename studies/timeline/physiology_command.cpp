@@ -1,5 +1,11 @@
 #include "studies/timeline/physiology_command.h"
 
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+#include "studies/common/command_flags.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,9 +20,10 @@
 #include "physiology/physiology_simulation.h"
 #include "physiology/scenario.h"
 #include "physiology/scenario_reader.h"
-#include "studies/timeline/physiology_results.h"
 #include "studies/common/result_folder.h"
 #include "studies/common/time_series_plot.h"
+#include "studies/report/result_report.h"
+#include "studies/timeline/physiology_results.h"
 
 namespace dhsim::studies {
 namespace {
@@ -266,7 +273,7 @@ int runPhysiologyCommand(const PhysiologyCommandOptions& o, std::ostream& out, s
           << "\n";
     }
     ResultFolder folder(o.out_dir);
-    if (o.report) folder.writeReportOnCommit(err);
+    if (o.report) writeReportOnCommit(folder, err);
     try {
       physiology::SimulationOptions options;
       if (scenario.solver) options.cvode = *scenario.solver;
@@ -349,6 +356,26 @@ int runPhysiologyCommand(const PhysiologyCommandOptions& o, std::ostream& out, s
     err << "dhsim physiology: failed: " << e.what() << "\n";
     return 1;
   }
+}
+
+Subcommand addPhysiologyCommand(CLI::App& dhsim) {
+  auto o = std::make_shared<PhysiologyCommandOptions>();
+  CLI::App* command = dhsim.add_subcommand(
+      "physiology",
+      "Integrate a physiology timeline (VO2, heart rate, heat balance, hydration, fatigue)");
+  command
+      ->add_option("--scenario", o->scenario,
+                   "physiology scenario YAML file, or the built-in hot-march (4 h walk at "
+                   "1.34 m/s with 30 kg in 32 C)")
+      ->required();
+  command
+      ->add_option("--out", o->out_dir,
+                   "results folder: physiology.sto, one PNG plot per quantity, summary.json")
+      ->required();
+  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addNoReportFlag(command, o->report);
+  return {command,
+          [o](std::ostream& out, std::ostream& err) { return runPhysiologyCommand(*o, out, err); }};
 }
 
 }  // namespace dhsim::studies

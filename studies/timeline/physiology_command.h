@@ -3,11 +3,12 @@
 
 #include <ostream>
 #include <string>
+#include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
 struct PhysiologyCommandOptions {
-  bool report = true;  ///< writes report.html with the result (--no-report: does not)
+  bool report = true;    ///< writes report.html with the result (--no-report: does not)
   std::string scenario;  ///< scenario YAML file (physiology/scenario_reader.h) or "hot-march"
   std::string out_dir;   ///< physiology.sto, *.png, summary.json
   bool quiet = false;    ///< no progress lines on stderr
@@ -17,5 +18,8 @@ struct PhysiologyCommandOptions {
 /// run leaves none of its files in out_dir.
 int runPhysiologyCommand(const PhysiologyCommandOptions& options, std::ostream& out,
                          std::ostream& err);
+
+/// Adds `dhsim physiology` with its flags to the command line `dhsim`.
+Subcommand addPhysiologyCommand(CLI::App& dhsim);
 
 }  // namespace dhsim::studies

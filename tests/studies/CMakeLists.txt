@@ -1,34 +1,33 @@
-dhsim_add_test(dhsim_studies_tests
-  SOURCES
-    dhsim_runner.cpp
-    avatar/avatar_command_test.cpp
-    timeline/physiology_command_test.cpp
-    common/solution_verification_test.cpp
-    lever/lever_command_test.cpp
-    gait/gait_command_test.cpp
-    gait/gait_hessian_test.cpp
-    march/march_test.cpp
-    fitness_test/plank_event_test.cpp
-    fitness_test/two_mile_run_event_test.cpp
-    fitness_test/lift_task_test.cpp
-    fitness_test/deadlift_event_test.cpp
-    fitness_test/push_up_event_test.cpp
-    fitness_test/power_throw_event_test.cpp
-    fitness_test/fitness_scoring_test.cpp
-    fitness_test/fitness_test_command_test.cpp
-    ../engine/optimal_control/collocation_fixtures.cpp
-    common/stick_figure_plot_test.cpp
-    ergonomics/posture_command_test.cpp
-    ergonomics/zone_differentiation_test.cpp
-    ergonomics/grasp_analysis_test.cpp
-    common/result_folder_test.cpp
-    cli/input_ranges_test.cpp
-    sweep/sweep_test.cpp
-    common/time_series_plot_test.cpp
-    report/result_report_test.cpp
-  LIBS dhsim_studies dhsim_test_support nlohmann_json::nlohmann_json assimp::assimp PNG::PNG)
-add_dependencies(dhsim_studies_tests dhsim)
+# What the study tests share: the built dhsim run as a user would, fresh folders.
+add_library(dhsim_study_test_support STATIC study_test_support.cpp)
+target_include_directories(dhsim_study_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(dhsim_study_test_support PRIVATE
+  DHSIM_BINARY_DIR="${PROJECT_BINARY_DIR}" DHSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+dhsim_warnings(dhsim_study_test_support)
 
+# dhsim_add_study_test(<folder> LIBS ...): the tests of the study in studies/<folder>, one
+# executable each, run with the dhsim binary built.
+function(dhsim_add_study_test folder)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  dhsim_add_test(dhsim_studies_${folder}_tests
+    SOURCES ${sources} ${ARG_SOURCES}
+    LIBS dhsim_studies_${folder} dhsim_study_test_support dhsim_test_support ${ARG_LIBS})
+  add_dependencies(dhsim_studies_${folder}_tests dhsim)
+endfunction()
+
+dhsim_add_study_test(common LIBS PNG::PNG)
+dhsim_add_study_test(report)
+dhsim_add_study_test(avatar)
+dhsim_add_study_test(simulate)
+dhsim_add_study_test(timeline)
+dhsim_add_study_test(lever)
+dhsim_add_study_test(ergonomics)
+dhsim_add_study_test(gait SOURCES ../engine/optimal_control/collocation_fixtures.cpp)
+dhsim_add_study_test(march)
+dhsim_add_study_test(fitness_test)
+dhsim_add_study_test(sweep)
+dhsim_add_study_test(cli)
 # The report viewer's JavaScript (studies/report/report_viewer/): its lint, its unit tests (Node.js's
 # test runner) and the report pages in Debian's headless Chromium (playwright-core), on a small
 # gait (sagittal, 15 intervals, seconds) and the built-in cab sweep, made by the fixtures below.

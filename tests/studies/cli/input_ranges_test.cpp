@@ -2,7 +2,7 @@
 // their Markdown (docs/input-ranges.md), and each loader against every one of its numbers set
 // far outside any physical value.
 
-#include "studies/common/input_ranges.h"
+#include "studies/cli/input_ranges.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -18,20 +18,16 @@
 #include "studies/ergonomics/ergonomics_scenario.h"
 #include "studies/lever/lever_scenario.h"
 #include "studies/simulate/simulation_scenario.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace {
+
+using dhsim::test::freshDir;
 
 namespace fs = std::filesystem;
 using dhsim::models::FieldRange;
 using dhsim::models::FieldRanges;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "dhsim_input_ranges_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string readText(const fs::path& file) {
   std::ifstream is(file);

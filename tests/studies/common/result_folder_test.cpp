@@ -3,6 +3,7 @@
 // looks complete.
 
 #include "studies/common/result_folder.h"
+#include "tests/studies/study_test_support.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -22,13 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using dhsim::studies::ResultFolder;
-
-fs::path freshRoot(const std::string& name) {
-  const fs::path root = fs::temp_directory_path() / "dhsim_result_folder_test" / name;
-  fs::remove_all(root);
-  fs::create_directories(root);
-  return root;
-}
 
 std::string contents(const fs::path& file) {
   std::ifstream is(file, std::ios::binary);
@@ -65,7 +59,7 @@ void makeEarlierResult(const fs::path& dir) {
 }
 
 TEST(ResultFolder, FilesAppearOnlyAtCommit) {
-  const fs::path dir = freshRoot("new") / "out";
+  const fs::path dir = dhsim::test::freshDir("new") / "out";
   {
     ResultFolder folder(dir.string());
     write(folder.path("a.csv"), "1,2\n");
@@ -80,7 +74,7 @@ TEST(ResultFolder, FilesAppearOnlyAtCommit) {
 }
 
 TEST(ResultFolder, APreviousResultIsReplacedWhole) {
-  const fs::path dir = freshRoot("replace") / "out";
+  const fs::path dir = dhsim::test::freshDir("replace") / "out";
   makeEarlierResult(dir);
   {
     ResultFolder folder(dir.string());
@@ -94,7 +88,7 @@ TEST(ResultFolder, APreviousResultIsReplacedWhole) {
 }
 
 TEST(ResultFolder, AnUncommittedRunLeavesThePreviousResultAndNoTrace) {
-  const fs::path dir = freshRoot("abandon") / "out";
+  const fs::path dir = dhsim::test::freshDir("abandon") / "out";
   makeEarlierResult(dir);
   const auto before = snapshot(dir);
   {
@@ -107,7 +101,7 @@ TEST(ResultFolder, AnUncommittedRunLeavesThePreviousResultAndNoTrace) {
 }
 
 TEST(ResultFolder, ASealedFailureHoldsOnlyItsSummary) {
-  const fs::path dir = freshRoot("failure") / "out";
+  const fs::path dir = dhsim::test::freshDir("failure") / "out";
   makeEarlierResult(dir);
   {
     ResultFolder folder(dir.string());
@@ -121,7 +115,7 @@ TEST(ResultFolder, ASealedFailureHoldsOnlyItsSummary) {
 }
 
 TEST(ResultFolder, RefusesToReplaceWhatIsNotAResult) {
-  const fs::path root = freshRoot("refuse");
+  const fs::path root = dhsim::test::freshDir("refuse");
   const fs::path home = root / "home";
   fs::create_directories(home);
   write(home / "thesis.tex", "precious\n");
@@ -149,7 +143,7 @@ TEST(ResultFolder, RefusesToReplaceWhatIsNotAResult) {
 }
 
 TEST(ResultFolder, UpdateKeepsTheResultAndRewritesNoFileInPlace) {
-  const fs::path dir = freshRoot("update") / "out";
+  const fs::path dir = dhsim::test::freshDir("update") / "out";
   makeEarlierResult(dir);
   {
     ResultFolder folder(dir.string(), ResultFolder::Mode::Update);
@@ -168,7 +162,7 @@ TEST(ResultFolder, UpdateKeepsTheResultAndRewritesNoFileInPlace) {
 }
 
 TEST(ResultFolder, APartialFolderOfAProcessThatIsGoneIsRemoved) {
-  const fs::path dir = freshRoot("stale") / "out";
+  const fs::path dir = dhsim::test::freshDir("stale") / "out";
   const pid_t child = fork();
   if (child == 0) _exit(0);
   waitpid(child, nullptr, 0);
@@ -189,7 +183,7 @@ TEST(ResultFolder, APartialFolderOfAProcessThatIsGoneIsRemoved) {
 /// dhsim simulate killed with SIGKILL while it simulates: the previous result stays byte for byte,
 /// and no folder beside it looks complete.
 TEST(ResultFolder, AKilledRunLeavesThePreviousResultIntact) {
-  const fs::path root = freshRoot("kill");
+  const fs::path root = dhsim::test::freshDir("kill");
   const fs::path scenario = root / "long_stand.yaml";
   write(scenario,
         "avatar: {sex: male, percentile: 50}\ncontact: {feet: true}\npassive: {enabled: true}\n"

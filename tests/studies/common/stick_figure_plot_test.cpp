@@ -1,4 +1,5 @@
 #include "studies/common/stick_figure_plot.h"
+#include "tests/studies/study_test_support.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -36,8 +37,7 @@ dhsim::models::AvatarModel model50() {
 }
 
 TEST(StickFigurePlot, KeepsEqualScalesSoAStandingBodyIsTallAndAWalkIsWide) {
-  const fs::path dir = fs::temp_directory_path() / ("dhsim_stick_" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = dhsim::test::freshDir("stick_figures");
   const dhsim::models::AvatarModel model = model50();
   const Eigen::VectorXd standing = model.neutralPosture();
   dhsim::studies::plotSagittalStickFigures((dir / "one.png").string(), "standing", model,

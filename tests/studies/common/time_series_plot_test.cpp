@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "studies/common/time_series_plot.h"
+#include "tests/studies/study_test_support.h"
 
 namespace {
 
@@ -58,8 +59,7 @@ int whiteColumnsAtTheRight(const Image& image) {
 }
 
 TEST(TimeSeriesPlot, ALegendOfLongNamesStaysInsideTheImageAndAnSvgComesBeside) {
-  const fs::path dir = fs::temp_directory_path() / "dhsim_time_series_plot_test";
-  fs::create_directories(dir);
+  const fs::path dir = dhsim::test::freshDir("time_series_plot");
   std::vector<double> t;
   for (int i = 0; i <= 50; ++i) t.push_back(0.04 * i);
   for (const std::vector<std::string>& legend :

@@ -13,7 +13,7 @@
 #include "models/avatar_scaling.h"
 #include "studies/ergonomics/grasp_analysis.h"
 #include "tests/engine/test_models.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace dhsim::studies {
 namespace {
@@ -73,8 +73,7 @@ TEST(GraspAnalysis, HandTorquesEqualInverseDynamicsWithTheContactLoads) {
 }
 
 TEST(GraspCommand, LeverGraspReportsFingerAndArmLoads) {
-  const auto dir = std::filesystem::temp_directory_path() / "dhsim_cli_test" / "grasp";
-  std::filesystem::remove_all(dir);
+  const auto dir = test::freshDir("grasp", false);
   const test::CommandRun run = test::runDhsim("grasp --scenario lever-grasp --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::ifstream in(dir / "summary.json");

@@ -7,18 +7,15 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace {
+
+using dhsim::test::freshDir;
 
 using dhsim::test::CommandRun;
 using dhsim::test::runDhsim;
 
-std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "dhsim_cli_test" / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
 
 TEST(PostureCommand, JsonHasTheFieldsOfEveryTarget) {
   const CommandRun run =
@@ -41,7 +38,7 @@ TEST(PostureCommand, JsonHasTheFieldsOfEveryTarget) {
 }
 
 TEST(PostureCommand, CabScenarioWritesSummaryAndPose) {
-  const auto dir = freshDir("posture_cab");
+  const auto dir = freshDir("posture_cab", false);
   const CommandRun run = runDhsim("posture --scenario cab --out " + dir.string(), "2>&1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   ASSERT_TRUE(std::filesystem::exists(dir / "posture.glb"));
@@ -90,7 +87,7 @@ TEST(PostureCommand, BadInputExitsWithAClearMessage) {
       {"posture --scenario nowhere.yaml", "nowhere.yaml"},
   };
   for (const Case& c : cases) {
-    const auto dir = freshDir("posture_bad");
+    const auto dir = freshDir("posture_bad", false);
     const CommandRun run = runDhsim(c.args + " --out " + dir.string(), "2>&1");
     EXPECT_EQ(run.exit_code, 2) << c.args << "\n" << run.output;
     EXPECT_NE(run.output.find(c.message), std::string::npos) << c.args << "\n" << run.output;
@@ -103,7 +100,7 @@ TEST(PostureCommand, BadInputExitsWithAClearMessage) {
 namespace {
 
 TEST(ReachCommand, ScenarioWithoutReachBoxOrWithAnInvertedOneIsRejected) {
-  const auto dir = freshDir("reach_bad");
+  const auto dir = freshDir("reach_bad", false);
   const CommandRun run = runDhsim("reach --scenario cab --out " + dir.string(), "2>&1");
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("reach: missing section"), std::string::npos) << run.output;

@@ -11,7 +11,7 @@
 #include "physiology/environment.h"
 #include "studies/fitness_test/fitness_scoring.h"
 #include "studies/fitness_test/fitness_test_scenario.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace dhsim::studies {
 namespace {
@@ -24,14 +24,13 @@ nlohmann::json readJson(const fs::path& path) {
 }
 
 fs::path writeFile(const std::string& name, const std::string& text) {
-  const fs::path path = fs::temp_directory_path() / name;
+  const fs::path path = test::freshDir(fs::path(name).stem().string()) / name;
   std::ofstream(path) << text;
   return path;
 }
 
 TEST(FitnessTestCommand, WritesTheEventsFolderAndScoresItOnTheTables) {
-  const fs::path dir = fs::temp_directory_path() / "dhsim_fitness_test_plank";
-  fs::remove_all(dir);
+  const fs::path dir = test::freshDir("fitness_test_plank", false);
   const test::CommandRun run = test::runDhsim(
       "fitness-test --sex female --percentile 50 --age 30 --events plank --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -60,10 +59,8 @@ TEST(FitnessTestCommand, WritesTheEventsFolderAndScoresItOnTheTables) {
 }
 
 TEST(FitnessTestCommand, RunsTheTwoMileRunAndScoresItsTimeRoundedUp) {
-  const fs::path dir = fs::temp_directory_path() / "dhsim_fitness_test_run";
-  const fs::path cache = fs::temp_directory_path() / "dhsim_fitness_test_run_gaits";
-  fs::remove_all(dir);
-  fs::remove_all(cache);
+  const fs::path dir = test::freshDir("fitness_test_run", false);
+  const fs::path cache = test::freshDir("fitness_test_run_gaits", false);
   // The fatigue check's solve left out and one stride replayed: the cheapest complete run.
   const fs::path scenario = writeFile("dhsim_fitness_run_scenario.yaml",
                                       "events: [two_mile_run]\n"
@@ -136,8 +133,7 @@ TEST(FitnessTestScenario, TheShippedHeatScenarioReads) {
 }
 
 TEST(FitnessTestCommand, TheFlagsOverrideTheScenario) {
-  const fs::path dir = fs::temp_directory_path() / "dhsim_fitness_test_scenario_flags";
-  fs::remove_all(dir);
+  const fs::path dir = test::freshDir("fitness_test_scenario_flags", false);
   const fs::path file = writeFile("dhsim_fitness_scenario_flags.yaml",
                                   "person: {sex: male, percentile: 5, age_years: 40}\n"
                                   "events: [plank]\n");
@@ -154,8 +150,7 @@ TEST(FitnessTestCommand, TheFlagsOverrideTheScenario) {
 }
 
 TEST(FitnessTestCommand, ABadScenarioIsNamedAndExitsTwoWithoutFiles) {
-  const fs::path dir = fs::temp_directory_path() / "dhsim_fitness_test_bad_scenario";
-  fs::remove_all(dir);
+  const fs::path dir = test::freshDir("fitness_test_bad_scenario", false);
   const struct {
     std::string text, named;
   } cases[] = {
@@ -185,8 +180,7 @@ TEST(FitnessTestCommand, ABadScenarioIsNamedAndExitsTwoWithoutFiles) {
 }
 
 TEST(FitnessTestCommand, BadInputIsNamedAndExitsTwoWithoutFiles) {
-  const fs::path dir = fs::temp_directory_path() / "dhsim_fitness_test_bad";
-  fs::remove_all(dir);
+  const fs::path dir = test::freshDir("fitness_test_bad", false);
   const std::string out = " --out " + dir.string();
   const struct {
     std::string args, named;

@@ -19,19 +19,14 @@
 #include "models/avatar_scaling.h"
 #include "studies/gait/gait_problem.h"
 #include "studies/common/motion_measures.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace {
 
+using dhsim::test::freshDir;
+
 using dhsim::test::CommandRun;
 
-std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("dhsim_gait_cli_test_" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 nlohmann::json readJson(const std::filesystem::path& path) {
   std::ifstream is(path);

@@ -17,21 +17,16 @@
 #include "models/avatar_description.h"
 #include "models/avatar_scaling.h"
 #include "studies/lever/lever_scenario.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace {
+
+using dhsim::test::freshDir;
 
 using dhsim::test::CommandRun;
 constexpr double kDegToRad = M_PI / 180.0;
 
 /// A folder of this test process alone: ctest runs the tests of this binary in parallel processes.
-std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("dhsim_lever_cli_test_" + std::to_string(::getpid())) / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 std::string builtinLeverText() {
   std::ifstream is(std::string(DHSIM_SOURCE_DIR) + "/studies/scenarios/lever.yaml");

@@ -19,10 +19,12 @@
 #include "studies/gait/gait_library.h"
 #include "studies/march/march_scenario.h"
 #include "studies/march/march_study.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace dhsim::studies {
 namespace {
+
+using dhsim::test::freshDir;
 
 namespace fs = std::filesystem;
 using physiology::FatigueParameters;
@@ -30,13 +32,6 @@ using physiology::fatigueParameters;
 using physiology::JointGroup;
 using physiology::threeCompartmentDerivatives;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("dhsim_march_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 /// A march scenario file: `body` (route, pace, ...) after the person (a 50th-percentile man) and
 /// the gait (the sagittal model on 10 intervals).

@@ -19,9 +19,11 @@
 #include "studies/report/result_report.h"
 #include "studies/report/summary_tables.h"
 #include "studies/common/time_series_plot.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace {
+
+using dhsim::test::freshDir;
 
 namespace fs = std::filesystem;
 using dhsim::studies::base64Encode;
@@ -30,13 +32,6 @@ using dhsim::studies::numberForReading;
 using dhsim::studies::resultReportHtml;
 using dhsim::studies::unitOfName;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("dhsim_report_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 void writeText(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());
@@ -348,7 +343,7 @@ TEST(ResultReport, AFailedRunsReportSaysWhy) {
   std::ostringstream warnings;
   {
     dhsim::studies::ResultFolder folder(dir.string());
-    folder.writeReportOnCommit(warnings);
+    writeReportOnCommit(folder, warnings);
     folder.writeJson("partial.json", {{"not", "kept"}});
     folder.commitFailure({{"status", "failed"}, {"message", "Ipopt: Maximum_Iterations_Exceeded"}});
   }

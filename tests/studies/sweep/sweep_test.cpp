@@ -16,9 +16,11 @@
 #include "models/body_dimensions.h"
 #include "studies/sweep/boundary_avatars.h"
 #include "studies/sweep/sweep_file.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace {
+
+using dhsim::test::freshDir;
 
 namespace fs = std::filesystem;
 using dhsim::studies::readSweepFile;
@@ -28,12 +30,6 @@ using dhsim::test::CommandRun;
 using dhsim::test::runDhsim;
 using dhsim::test::runDhsimOnMpi;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "dhsim_sweep_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 fs::path writeFile(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;

@@ -16,9 +16,11 @@
 #include "physiology/joint_group.h"
 #include "physiology/person_strength.h"
 #include "studies/common/time_series_plot.h"
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace {
+
+using dhsim::test::freshDir;
 
 using dhsim::test::CommandRun;
 
@@ -26,12 +28,6 @@ CommandRun dhsim(const std::string& args, const std::string& redirect = "2>&1") 
   return dhsim::test::runDhsim(args, redirect);
 }
 
-std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "dhsim_physiology_cli_test" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 bool startsWithPngSignature(const std::filesystem::path& file) {
   std::ifstream is(file, std::ios::binary);

@@ -1,6 +1,7 @@
-#include "tests/studies/dhsim_runner.h"
+#include "tests/studies/study_test_support.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 
@@ -36,6 +37,18 @@ CommandRun runDhsimOnMpi(int ranks, const std::string& args) {
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
       std::string(DHSIM_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " " +
       DHSIM_BINARY_DIR + "/bin/dhsim " + args + " 2>&1");
+}
+
+std::filesystem::path freshDir(const std::string& name, bool create) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("dhsim_tests_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  if (create) {
+    std::filesystem::create_directories(dir);
+  } else {
+    std::filesystem::create_directories(dir.parent_path());
+  }
+  return dir;
 }
 
 }  // namespace dhsim::test

@@ -1,6 +1,8 @@
 #pragma once
-// Runs the built `dhsim` binary as a user would, for the command-line tests.
+// What the study tests share: the built `dhsim` binary run as a user would, and fresh folders for
+// a test's files.
 
+#include <filesystem>
 #include <string>
 
 namespace dhsim::test {
@@ -17,5 +19,10 @@ CommandRun runDhsim(const std::string& args, const std::string& redirect = "2>&1
 /// Runs `mpiexec --oversubscribe -np ranks build/bin/dhsim args` (allowed to run as root, as CI
 /// does; AddressSanitizer's leak check off, see the definition), both streams captured.
 CommandRun runDhsimOnMpi(int ranks, const std::string& args);
+
+/// The folder `name` for one test's files, in a folder of this test process's own under the
+/// system's temporary folder: whatever was there removed, then made anew and empty, or left absent
+/// when `create` is false (a result folder the command under test is to make).
+std::filesystem::path freshDir(const std::string& name, bool create = true);
 
 }  // namespace dhsim::test
