@@ -36,14 +36,14 @@ Eigen::Matrix3d cylinderInertia(double mass, double length, double radius,
   return i_perp * Eigen::Matrix3d::Identity() + (i_long - i_perp) * e_long * e_long.transpose();
 }
 
-}  // namespace
+[[noreturn]] void fail(const std::string& src, const std::string& field, const std::string& what) {
+  throw AvatarFileError(src + ": " + field + ": " + what);
+}
 
-AvatarModel scaleAvatar(const AvatarDescription& description,
-                        const std::optional<BodyDimensions>& body_in) {
+/// The body a description is scaled to: its own when the file is scaled to one, else body_in.
+BodyDimensions bodyToScaleTo(const AvatarDescription& description,
+                             const std::optional<BodyDimensions>& body_in) {
   const std::string& src = description.source;
-  auto fail = [&](const std::string& field, const std::string& what) -> void {
-    throw AvatarFileError(src + ": " + field + ": " + what);
-  };
   BodyDimensions body;
   if (description.body) {
     if (body_in) {
@@ -57,18 +57,48 @@ AvatarModel scaleAvatar(const AvatarDescription& description,
     body = *body_in;
     validateBodyDimensions(body);
   }
-  const double L = description.length_unit == LengthUnit::Stature ? body.stature_m : 1.0;
-  const double M = description.mass_unit == MassUnit::BodyMass ? body.mass_kg : 1.0;
+  return body;
+}
 
+/// The DH tree of a description, lengths (and prismatic limits) times L, m per file unit.
+struct ScaledTree {
   std::vector<DhFrame> frames;
   std::vector<Branch> branches;
-  std::map<std::string, int> frame_index;
+  std::map<std::string, int> frame_index;  ///< row name -> frame
+};
+
+/// Row `row` of branch b as a frame whose parent is frame `parent`.
+DhFrame scaleRow(const DhRowDescription& row, int b, int parent, double L) {
+  DhFrame f;
+  f.name = row.name;
+  f.type = row.type;
+  f.parent = parent;
+  f.branch = b;
+  f.theta_rad = row.theta;
+  f.d_m = row.d * L;
+  f.a_m = row.a * L;
+  f.alpha_rad = row.alpha;
+  const double limit_scale = row.type == JointType::Prismatic ? L : 1.0;
+  f.lower = row.lower * limit_scale;
+  f.upper = row.upper * limit_scale;
+  f.neutral = row.neutral * limit_scale;
+  f.stiffness = row.stiffness;
+  return f;
+}
+
+ScaledTree scaleTree(const AvatarDescription& description, double L) {
+  const std::string& src = description.source;
+  ScaledTree tree;
+  std::vector<DhFrame>& frames = tree.frames;
+  std::vector<Branch>& branches = tree.branches;
+  std::map<std::string, int>& frame_index = tree.frame_index;
   int dof = 0;
   for (size_t b = 0; b < description.branches.size(); ++b) {
     const BranchDescription& bd = description.branches[b];
     const std::string field = "branches[" + std::to_string(b) + "] (" + bd.name + ")";
     for (const Branch& other : branches) {
-      if (other.name == bd.name) fail(field + ".name", "duplicate branch name '" + bd.name + "'");
+      if (other.name == bd.name)
+        fail(src, field + ".name", "duplicate branch name '" + bd.name + "'");
     }
     Branch branch;
     branch.name = bd.name;
@@ -77,7 +107,7 @@ AvatarModel scaleAvatar(const AvatarDescription& description,
     } else {
       auto it = frame_index.find(bd.parent);
       if (it == frame_index.end()) {
-        fail(field + ".parent",
+        fail(src, field + ".parent",
              "unknown parent '" + bd.parent + "' (a row of an earlier branch, or 'ground')");
       }
       branch.parent_frame = it->second;
@@ -87,22 +117,9 @@ AvatarModel scaleAvatar(const AvatarDescription& description,
       const DhRowDescription& row = bd.rows[r];
       const std::string rfield = field + ".rows[" + std::to_string(r) + "] (" + row.name + ")";
       if (row.name == "ground" || frame_index.count(row.name)) {
-        fail(rfield + ".name", "duplicate row name '" + row.name + "'");
+        fail(src, rfield + ".name", "duplicate row name '" + row.name + "'");
       }
-      DhFrame f;
-      f.name = row.name;
-      f.type = row.type;
-      f.parent = parent;
-      f.branch = static_cast<int>(b);
-      f.theta_rad = row.theta;
-      f.d_m = row.d * L;
-      f.a_m = row.a * L;
-      f.alpha_rad = row.alpha;
-      const double limit_scale = row.type == JointType::Prismatic ? L : 1.0;
-      f.lower = row.lower * limit_scale;
-      f.upper = row.upper * limit_scale;
-      f.neutral = row.neutral * limit_scale;
-      f.stiffness = row.stiffness;
+      DhFrame f = scaleRow(row, static_cast<int>(b), parent, L);
       if (row.type != JointType::Fixed) {
         f.dof = dof++;
         ++branch.numDofs;
@@ -114,8 +131,19 @@ AvatarModel scaleAvatar(const AvatarDescription& description,
     }
     branches.push_back(std::move(branch));
   }
+  return tree;
+}
 
-  // de Leva masses are normalized so that all segments sum to the body mass exactly.
+/// de Leva masses are normalized so that all segments sum to the body mass exactly: the sum of
+/// the de Leva segments' mass fractions (x share) and the mass left to them, kg.
+struct DeLevaShare {
+  double fraction_total = 0.0;
+  double mass_kg = 0.0;
+};
+
+DeLevaShare deLevaShare(const AvatarDescription& description, const BodyDimensions& body,
+                        double M) {
+  const std::string& src = description.source;
   double deleva_total = 0.0, explicit_total = 0.0;
   for (size_t s = 0; s < description.segments.size(); ++s) {
     const SegmentDescription& sd = description.segments[s];
@@ -129,7 +157,8 @@ AvatarModel scaleAvatar(const AvatarDescription& description,
     } catch (const std::invalid_argument&) {
       std::string known;
       for (const std::string& n : deLeva1996Segments()) known += (known.empty() ? "" : ", ") + n;
-      fail(field + ".deleva", "unknown de Leva segment '" + sd.deleva + "' (known: " + known + ")");
+      fail(src, field + ".deleva",
+           "unknown de Leva segment '" + sd.deleva + "' (known: " + known + ")");
     }
   }
   const double deleva_mass = body.mass_kg - explicit_total;
@@ -137,61 +166,85 @@ AvatarModel scaleAvatar(const AvatarDescription& description,
     std::ostringstream os;
     os << "explicit segment masses (" << explicit_total << " kg) leave nothing of the body mass ("
        << body.mass_kg << " kg) for the de Leva segments";
-    fail("segments", os.str());
+    fail(src, "segments", os.str());
   }
+  return {deleva_total, deleva_mass};
+}
 
-  std::vector<Segment> segments;
-  for (size_t s = 0; s < description.segments.size(); ++s) {
-    const SegmentDescription& sd = description.segments[s];
-    const std::string field = "segments[" + std::to_string(s) + "] (" + sd.name + ")";
-    auto it = frame_index.find(sd.frame);
-    if (it == frame_index.end()) fail(field + ".frame", "unknown frame '" + sd.frame + "'");
-    Segment seg;
-    seg.name = sd.name;
-    seg.frame = it->second;
-    seg.proximal_m = sd.proximal * L;
-    seg.distal_m = sd.distal * L;
-    const double length = seg.length_m();
-    const Eigen::Vector3d e_long = length > 0.0
-                                       ? Eigen::Vector3d((seg.distal_m - seg.proximal_m) / length)
-                                       : Eigen::Vector3d::UnitZ();
-    if (sd.deleva.empty()) {
-      seg.mass_kg = sd.mass * M;
-      seg.com_m = sd.com * L;
-      seg.inertia_kg_m2 = sd.inertia * (M * L * L);
-      seg.radius_m = sd.radius * L;
+/// Segment s of the description on the scaled tree: explicit mass properties times M and L, or
+/// de Leva's for the body's sex (a cylinder's when asked for).
+Segment scaleSegment(const AvatarDescription& description, size_t s, const BodyDimensions& body,
+                     const std::map<std::string, int>& frame_index, double L, double M,
+                     const DeLevaShare& deleva) {
+  const std::string& src = description.source;
+  const SegmentDescription& sd = description.segments[s];
+  const std::string field = "segments[" + std::to_string(s) + "] (" + sd.name + ")";
+  auto it = frame_index.find(sd.frame);
+  if (it == frame_index.end()) fail(src, field + ".frame", "unknown frame '" + sd.frame + "'");
+  Segment seg;
+  seg.name = sd.name;
+  seg.frame = it->second;
+  seg.proximal_m = sd.proximal * L;
+  seg.distal_m = sd.distal * L;
+  const double length = seg.length_m();
+  const Eigen::Vector3d e_long = length > 0.0
+                                     ? Eigen::Vector3d((seg.distal_m - seg.proximal_m) / length)
+                                     : Eigen::Vector3d::UnitZ();
+  if (sd.deleva.empty()) {
+    seg.mass_kg = sd.mass * M;
+    seg.com_m = sd.com * L;
+    seg.inertia_kg_m2 = sd.inertia * (M * L * L);
+    seg.radius_m = sd.radius * L;
+  } else {
+    const SegmentInertiaFractions& f = deLeva1996(sd.deleva, body.sex);
+    seg.mass_kg = deleva.mass_kg * f.mass * sd.share / deleva.fraction_total;
+    if (sd.cylinder) {
+      seg.com_m = 0.5 * (seg.proximal_m + seg.distal_m);
+      seg.radius_m = cylinderRadius(seg.mass_kg, length);
+      seg.inertia_kg_m2 = cylinderInertia(seg.mass_kg, length, seg.radius_m, e_long);
     } else {
-      const SegmentInertiaFractions& f = deLeva1996(sd.deleva, body.sex);
-      seg.mass_kg = deleva_mass * f.mass * sd.share / deleva_total;
-      if (sd.cylinder) {
-        seg.com_m = 0.5 * (seg.proximal_m + seg.distal_m);
-        seg.radius_m = cylinderRadius(seg.mass_kg, length);
-        seg.inertia_kg_m2 = cylinderInertia(seg.mass_kg, length, seg.radius_m, e_long);
-      } else {
-        const Eigen::Vector3d ml = sd.mediolateral - sd.mediolateral.dot(e_long) * e_long;
-        if (ml.norm() < 1e-6 * std::max(1.0, sd.mediolateral.norm())) {
-          fail(field + ".mediolateral", "must not be parallel to the segment's long axis");
-        }
-        seg.com_m = seg.proximal_m + f.com * (seg.distal_m - seg.proximal_m);
-        seg.inertia_kg_m2 = deLevaInertia(f, seg.mass_kg, length, e_long, ml.normalized());
-        seg.radius_m = cylinderRadius(seg.mass_kg, length);
+      const Eigen::Vector3d ml = sd.mediolateral - sd.mediolateral.dot(e_long) * e_long;
+      if (ml.norm() < 1e-6 * std::max(1.0, sd.mediolateral.norm())) {
+        fail(src, field + ".mediolateral", "must not be parallel to the segment's long axis");
       }
+      seg.com_m = seg.proximal_m + f.com * (seg.distal_m - seg.proximal_m);
+      seg.inertia_kg_m2 = deLevaInertia(f, seg.mass_kg, length, e_long, ml.normalized());
+      seg.radius_m = cylinderRadius(seg.mass_kg, length);
     }
-    segments.push_back(seg);
   }
+  return seg;
+}
 
+std::vector<Point> scalePoints(const AvatarDescription& description,
+                               const std::map<std::string, int>& frame_index, double L) {
   std::vector<Point> points;
   for (size_t p = 0; p < description.points.size(); ++p) {
     const PointDescription& pd = description.points[p];
     auto it = frame_index.find(pd.frame);
     if (it == frame_index.end()) {
-      fail("points[" + std::to_string(p) + "] (" + pd.name + ").frame",
+      fail(description.source, "points[" + std::to_string(p) + "] (" + pd.name + ").frame",
            "unknown frame '" + pd.frame + "'");
     }
     points.push_back({pd.name, it->second, pd.position * L});
   }
-  return AvatarModel(src, body, std::move(frames), std::move(segments), std::move(points),
-                     std::move(branches));
+  return points;
+}
+
+}  // namespace
+
+AvatarModel scaleAvatar(const AvatarDescription& description,
+                        const std::optional<BodyDimensions>& body_in) {
+  const BodyDimensions body = bodyToScaleTo(description, body_in);
+  const double L = description.length_unit == LengthUnit::Stature ? body.stature_m : 1.0;
+  const double M = description.mass_unit == MassUnit::BodyMass ? body.mass_kg : 1.0;
+  ScaledTree tree = scaleTree(description, L);
+  const DeLevaShare deleva = deLevaShare(description, body, M);
+  std::vector<Segment> segments;
+  for (size_t s = 0; s < description.segments.size(); ++s)
+    segments.push_back(scaleSegment(description, s, body, tree.frame_index, L, M, deleva));
+  std::vector<Point> points = scalePoints(description, tree.frame_index, L);
+  return AvatarModel(description.source, body, std::move(tree.frames), std::move(segments),
+                     std::move(points), std::move(tree.branches));
 }
 
 }  // namespace dhsim::models
