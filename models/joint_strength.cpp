@@ -130,6 +130,163 @@ CurveSpec readCurve(const Reader& reader, const YAML::Node& node, const std::str
   return spec;
 }
 
+/// The settings of a strength file other than its entries.
+struct StrengthFileHeader {
+  double ref_mass = 0.0;     ///< reference body of the generic peaks, kg
+  double ref_stature = 0.0;  ///< m
+  double female_ratio = 1.0;
+  double default_floor = 0.0;  ///< angle floor of the curves that give none
+  VelocityShape velocity;      ///< of the generic curves that give none
+};
+
+YAML::Node loadStrengthFile(const Reader& reader, const std::string& strength_file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(strength_file);
+  } catch (const YAML::BadFile&) {
+    reader.fail("file", "cannot be read");
+  } catch (const YAML::Exception& e) {
+    reader.fail("file", std::string("not valid YAML: ") + e.what());
+  }
+  return root;
+}
+
+StrengthFileHeader readStrengthFileHeader(const Reader& reader, const YAML::Node& root) {
+  StrengthFileHeader h;
+  reader.checkKeys(root, "(top)",
+                   {"format", "name", "reference_body", "female_ratio", "angle_floor",
+                    "generic_velocity", "dofs"});
+  const std::string format = reader.text(reader.child(root, "(top)", "format", true), "format");
+  if (format != "dhsim-joint-strength") {
+    reader.fail("format", "'" + format + "': expected 'dhsim-joint-strength'");
+  }
+  const YAML::Node ref = reader.child(root, "(top)", "reference_body", true);
+  reader.checkKeys(ref, "reference_body", {"mass_kg", "stature_m"});
+  h.ref_mass = reader.positive(reader.child(ref, "reference_body", "mass_kg", true),
+                               "reference_body.mass_kg");
+  h.ref_stature = reader.positive(reader.child(ref, "reference_body", "stature_m", true),
+                                  "reference_body.stature_m");
+  h.female_ratio =
+      reader.positive(reader.child(root, "(top)", "female_ratio", true), "female_ratio");
+  h.default_floor =
+      reader.fraction(reader.child(root, "(top)", "angle_floor", true), "angle_floor");
+  const YAML::Node gv = reader.child(root, "(top)", "generic_velocity", true);
+  reader.checkKeys(gv, "generic_velocity", {"c4", "c5", "c6"});
+  VelocityShape& velocity = h.velocity;
+  velocity.c4 =
+      reader.positive(reader.child(gv, "generic_velocity", "c4", true), "generic_velocity.c4");
+  velocity.c5 =
+      reader.positive(reader.child(gv, "generic_velocity", "c5", true), "generic_velocity.c5");
+  velocity.c6 =
+      reader.number(reader.child(gv, "generic_velocity", "c6", true), "generic_velocity.c6");
+  try {
+    StrengthCurve("generic_velocity", 1.0, 0.0, 1.0, 1.0, velocity.c4, velocity.c5, velocity.c6);
+  } catch (const std::invalid_argument& e) {
+    reader.fail("generic_velocity", e.what());
+  }
+  return h;
+}
+
+/// Which entry covers a DOF: an exact name beats a pattern; two of a kind are ambiguous.
+struct Assignment {
+  int entry = -1;
+  bool exact = false;
+  std::string pattern;
+};
+
+/// The entries of a strength file (each a positive and a negative curve) and the entry that
+/// covers each DOF.
+struct StrengthEntries {
+  std::vector<std::pair<CurveSpec, CurveSpec>> specs;
+  std::vector<Assignment> assigned;  ///< per DOF
+};
+
+/// The DOF name patterns of entry `field`.
+std::vector<std::string> readMatchPatterns(const Reader& reader, const YAML::Node& entry,
+                                           const std::string& field) {
+  const YAML::Node match = reader.child(entry, field, "match", true);
+  std::vector<std::string> patterns;
+  if (match.IsSequence()) {
+    for (size_t j = 0; j < match.size(); ++j) {
+      patterns.push_back(reader.text(match[j], field + ".match[" + std::to_string(j) + "]"));
+    }
+  } else {
+    patterns.push_back(reader.text(match, field + ".match"));
+  }
+  if (patterns.empty()) reader.fail(field + ".match", "no pattern");
+  return patterns;
+}
+
+/// Reads the entries under "dofs" and assigns them to the actuated DOFs (names[k], actuated[k])
+/// of model `model_source`.
+StrengthEntries readStrengthEntries(const Reader& reader, const YAML::Node& root,
+                                    const StrengthFileHeader& header,
+                                    const std::vector<std::string>& names,
+                                    const std::vector<bool>& actuated,
+                                    const std::string& model_source) {
+  const int n = static_cast<int>(names.size());
+  const double default_floor = header.default_floor;
+  const VelocityShape& velocity = header.velocity;
+  StrengthEntries out;
+  std::vector<Assignment>& assigned = out.assigned;
+  std::vector<std::pair<CurveSpec, CurveSpec>>& specs = out.specs;
+  assigned.resize(n);
+  const YAML::Node entries = reader.child(root, "(top)", "dofs", true);
+  if (!entries.IsSequence()) reader.fail("dofs", "expected a list of entries");
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const YAML::Node entry = entries[i];
+    std::string field = "dofs[" + std::to_string(i) + "]";
+    reader.checkKeys(entry, field, {"match", "positive", "negative", "optional", "note"});
+    const std::vector<std::string> patterns = readMatchPatterns(reader, entry, field);
+    field += " (" + patterns.front() + (patterns.size() > 1 ? ", ..." : "") + ")";
+    const bool optional =
+        entry["optional"] ? reader.boolean(entry["optional"], field + ".optional") : false;
+    const int index = static_cast<int>(specs.size());
+    specs.emplace_back(readCurve(reader, reader.child(entry, field, "positive", true),
+                                 field + ".positive", default_floor, velocity),
+                       readCurve(reader, reader.child(entry, field, "negative", true),
+                                 field + ".negative", default_floor, velocity));
+    for (const std::string& pattern : patterns) {
+      const bool exact = !isPattern(pattern);
+      int matched = 0;
+      for (int k = 0; k < n; ++k) {
+        if (!actuated[k] || !globMatch(pattern, names[k])) continue;
+        ++matched;
+        Assignment& a = assigned[k];
+        if (a.entry >= 0 && a.exact == exact) {
+          reader.fail(field + ".match", "'" + pattern + "' and '" + a.pattern + "' of dofs[" +
+                                            std::to_string(a.entry) + "] both match DOF '" +
+                                            names[k] + "'");
+        }
+        if (a.entry < 0 || exact) a = {index, exact, pattern};
+      }
+      if (matched == 0 && !optional) {
+        reader.fail(field + ".match",
+                    "'" + pattern + "' matches no actuated DOF of model '" + model_source + "'");
+      }
+    }
+  }
+  return out;
+}
+
+/// The curve of `spec` for the body: Anderson's peak C1 (the women's for a female body) x m g h
+/// (mgh, N m), a generic peak x generic_scale.
+StrengthCurve buildCurve(const Reader& reader, const CurveSpec& spec, bool female, double mgh,
+                         double generic_scale) {
+  try {
+    if (spec.anderson) {
+      const AndersonRow& r = *spec.anderson;
+      return StrengthCurve(std::string("anderson ") + r.name, (female ? r.c1_female : r.c1) * mgh,
+                           r.c3_rad, r.c2, spec.angle_floor, r.c4_rad_s, r.c5_rad_s, r.c6_s_rad);
+    }
+    return StrengthCurve("generic (" + spec.source + ")", spec.peak_Nm * generic_scale,
+                         spec.peak_angle_rad, spec.width, spec.angle_floor, spec.velocity.c4,
+                         spec.velocity.c5, spec.velocity.c6);
+  } catch (const std::invalid_argument& e) {
+    reader.fail(spec.field, e.what());
+  }
+}
+
 }  // namespace
 
 const std::vector<AndersonRow>& anderson2007Rows() {
@@ -252,45 +409,8 @@ std::string builtinJointStrengthPath() {
 JointStrength::JointStrength(const AvatarModel& model, const std::string& strength_file)
     : source_(strength_file) {
   const Reader reader(strength_file);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(strength_file);
-  } catch (const YAML::BadFile&) {
-    reader.fail("file", "cannot be read");
-  } catch (const YAML::Exception& e) {
-    reader.fail("file", std::string("not valid YAML: ") + e.what());
-  }
-  reader.checkKeys(root, "(top)",
-                   {"format", "name", "reference_body", "female_ratio", "angle_floor",
-                    "generic_velocity", "dofs"});
-  const std::string format = reader.text(reader.child(root, "(top)", "format", true), "format");
-  if (format != "dhsim-joint-strength") {
-    reader.fail("format", "'" + format + "': expected 'dhsim-joint-strength'");
-  }
-  const YAML::Node ref = reader.child(root, "(top)", "reference_body", true);
-  reader.checkKeys(ref, "reference_body", {"mass_kg", "stature_m"});
-  const double ref_mass = reader.positive(reader.child(ref, "reference_body", "mass_kg", true),
-                                          "reference_body.mass_kg");
-  const double ref_stature = reader.positive(reader.child(ref, "reference_body", "stature_m", true),
-                                             "reference_body.stature_m");
-  const double female_ratio =
-      reader.positive(reader.child(root, "(top)", "female_ratio", true), "female_ratio");
-  const double default_floor =
-      reader.fraction(reader.child(root, "(top)", "angle_floor", true), "angle_floor");
-  const YAML::Node gv = reader.child(root, "(top)", "generic_velocity", true);
-  reader.checkKeys(gv, "generic_velocity", {"c4", "c5", "c6"});
-  VelocityShape velocity;
-  velocity.c4 =
-      reader.positive(reader.child(gv, "generic_velocity", "c4", true), "generic_velocity.c4");
-  velocity.c5 =
-      reader.positive(reader.child(gv, "generic_velocity", "c5", true), "generic_velocity.c5");
-  velocity.c6 =
-      reader.number(reader.child(gv, "generic_velocity", "c6", true), "generic_velocity.c6");
-  try {
-    StrengthCurve("generic_velocity", 1.0, 0.0, 1.0, 1.0, velocity.c4, velocity.c5, velocity.c6);
-  } catch (const std::invalid_argument& e) {
-    reader.fail("generic_velocity", e.what());
-  }
+  const YAML::Node root = loadStrengthFile(reader, strength_file);
+  const StrengthFileHeader header = readStrengthFileHeader(reader, root);
 
   const BodyDimensions& body = model.body();
   mgh_ = body.mass_kg * kStandardGravity_m_s2 * body.stature_m;
@@ -300,94 +420,30 @@ JointStrength::JointStrength(const AvatarModel& model, const std::string& streng
                                  str(body.stature_m) + " m)");
   }
   const bool female = body.sex == Sex::Female;
-  const double generic_scale =
-      mgh_ / (ref_mass * kStandardGravity_m_s2 * ref_stature) * (female ? female_ratio : 1.0);
+  const double generic_scale = mgh_ /
+                               (header.ref_mass * kStandardGravity_m_s2 * header.ref_stature) *
+                               (female ? header.female_ratio : 1.0);
 
   const int n = model.numDofs();
   dofs_.resize(n);
+  std::vector<std::string> names(n);
+  std::vector<bool> actuated(n);
   for (int k = 0; k < n; ++k) {
     const DhFrame& frame = model.dof(k);
-    dofs_[k].name = frame.name;
-    dofs_[k].actuated = model.branches()[frame.branch].name != "global";
+    dofs_[k].name = names[k] = frame.name;
+    dofs_[k].actuated = actuated[k] = model.branches()[frame.branch].name != "global";
   }
-
-  // Which entry covers each DOF: an exact name beats a pattern; two of a kind are ambiguous.
-  struct Assignment {
-    int entry = -1;
-    bool exact = false;
-    std::string pattern;
-  };
-  std::vector<Assignment> assigned(n);
-  std::vector<std::pair<CurveSpec, CurveSpec>> specs;
-  const YAML::Node entries = reader.child(root, "(top)", "dofs", true);
-  if (!entries.IsSequence()) reader.fail("dofs", "expected a list of entries");
-  for (size_t i = 0; i < entries.size(); ++i) {
-    const YAML::Node entry = entries[i];
-    std::string field = "dofs[" + std::to_string(i) + "]";
-    reader.checkKeys(entry, field, {"match", "positive", "negative", "optional", "note"});
-    const YAML::Node match = reader.child(entry, field, "match", true);
-    std::vector<std::string> patterns;
-    if (match.IsSequence()) {
-      for (size_t j = 0; j < match.size(); ++j) {
-        patterns.push_back(reader.text(match[j], field + ".match[" + std::to_string(j) + "]"));
-      }
-    } else {
-      patterns.push_back(reader.text(match, field + ".match"));
-    }
-    if (patterns.empty()) reader.fail(field + ".match", "no pattern");
-    field += " (" + patterns.front() + (patterns.size() > 1 ? ", ..." : "") + ")";
-    const bool optional =
-        entry["optional"] ? reader.boolean(entry["optional"], field + ".optional") : false;
-    const int index = static_cast<int>(specs.size());
-    specs.emplace_back(readCurve(reader, reader.child(entry, field, "positive", true),
-                                 field + ".positive", default_floor, velocity),
-                       readCurve(reader, reader.child(entry, field, "negative", true),
-                                 field + ".negative", default_floor, velocity));
-    for (const std::string& pattern : patterns) {
-      const bool exact = !isPattern(pattern);
-      int matched = 0;
-      for (int k = 0; k < n; ++k) {
-        if (!dofs_[k].actuated || !globMatch(pattern, dofs_[k].name)) continue;
-        ++matched;
-        Assignment& a = assigned[k];
-        if (a.entry >= 0 && a.exact == exact) {
-          reader.fail(field + ".match", "'" + pattern + "' and '" + a.pattern + "' of dofs[" +
-                                            std::to_string(a.entry) + "] both match DOF '" +
-                                            dofs_[k].name + "'");
-        }
-        if (a.entry < 0 || exact) a = {index, exact, pattern};
-      }
-      if (matched == 0 && !optional) {
-        reader.fail(field + ".match",
-                    "'" + pattern + "' matches no actuated DOF of model '" + model.source() + "'");
-      }
-    }
-  }
-
-  auto build = [&](const CurveSpec& spec) {
-    try {
-      if (spec.anderson) {
-        const AndersonRow& r = *spec.anderson;
-        return StrengthCurve(std::string("anderson ") + r.name,
-                             (female ? r.c1_female : r.c1) * mgh_, r.c3_rad, r.c2, spec.angle_floor,
-                             r.c4_rad_s, r.c5_rad_s, r.c6_s_rad);
-      }
-      return StrengthCurve("generic (" + spec.source + ")", spec.peak_Nm * generic_scale,
-                           spec.peak_angle_rad, spec.width, spec.angle_floor, spec.velocity.c4,
-                           spec.velocity.c5, spec.velocity.c6);
-    } catch (const std::invalid_argument& e) {
-      reader.fail(spec.field, e.what());
-    }
-  };
+  const StrengthEntries entries =
+      readStrengthEntries(reader, root, header, names, actuated, model.source());
   for (int k = 0; k < n; ++k) {
     if (!dofs_[k].actuated) continue;
-    if (assigned[k].entry < 0) {
+    if (entries.assigned[k].entry < 0) {
       reader.fail("dofs", "DOF '" + dofs_[k].name + "' of model '" + model.source() +
                               "' has no strength entry");
     }
-    const auto& pair = specs[assigned[k].entry];
-    dofs_[k].positive = build(pair.first);
-    dofs_[k].negative = build(pair.second);
+    const auto& pair = entries.specs[entries.assigned[k].entry];
+    dofs_[k].positive = buildCurve(reader, pair.first, female, mgh_, generic_scale);
+    dofs_[k].negative = buildCurve(reader, pair.second, female, mgh_, generic_scale);
   }
 }
 
