@@ -124,8 +124,10 @@ SegmentDescription readSegment(const Reader& reader, const YAML::Node& node,
                     "inertia", "mass", "com", "radius"});
   auto key = [&](const char* k) { return Reader::join(here, k); };
   seg.frame = reader.text(reader.child(node, here, "frame", true), key("frame"));
-  seg.proximal = reader.vector3(reader.child(node, here, "proximal", true), key("proximal"), "segments[].proximal");
-  seg.distal = reader.vector3(reader.child(node, here, "distal", true), key("distal"), "segments[].distal");
+  seg.proximal = reader.vector3(reader.child(node, here, "proximal", true), key("proximal"),
+                                "segments[].proximal");
+  seg.distal =
+      reader.vector3(reader.child(node, here, "distal", true), key("distal"), "segments[].distal");
   if (YAML::Node deleva = reader.child(node, here, "deleva", false)) {
     seg.deleva = reader.text(deleva, key("deleva"));
     if (YAML::Node share = reader.child(node, here, "share", false)) {
@@ -142,8 +144,8 @@ SegmentDescription readSegment(const Reader& reader, const YAML::Node& node,
       if (model != "cylinder") reader.fail(key("inertia"), "'" + model + "': expected 'cylinder'");
       seg.cylinder = true;
     } else {
-      seg.mediolateral =
-          reader.vector3(reader.child(node, here, "mediolateral", true), key("mediolateral"), "segments[].mediolateral");
+      seg.mediolateral = reader.vector3(reader.child(node, here, "mediolateral", true),
+                                        key("mediolateral"), "segments[].mediolateral");
     }
     if ((seg.distal - seg.proximal).norm() <= 0.0) reader.fail(key("distal"), "equals proximal");
     return seg;
@@ -178,8 +180,9 @@ SegmentDescription readSegment(const Reader& reader, const YAML::Node& node,
   return seg;
 }
 
-/// Reads `path` into `out`; `chain` holds the files that include it, outermost first.
-void readFile(const std::string& path, AvatarDescription& out, std::vector<std::string>& chain) {
+/// Puts `path` on the include chain (the files that include it, outermost first); throws for an
+/// include cycle or too deep a nesting.
+void enterFile(const std::string& path, std::vector<std::string>& chain) {
   std::error_code ec;
   const std::string canonical = std::filesystem::weakly_canonical(path, ec).string();
   for (size_t i = 0; i < chain.size(); ++i) {
@@ -194,7 +197,9 @@ void readFile(const std::string& path, AvatarDescription& out, std::vector<std::
                           " files nested in one another");
   }
   chain.push_back(canonical);
-  Reader reader(path, &avatarFileRanges());
+}
+
+YAML::Node loadAvatarYaml(const Reader& reader, const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -204,30 +209,20 @@ void readFile(const std::string& path, AvatarDescription& out, std::vector<std::
     throw AvatarFileError(path + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) reader.fail("(top level)", "expected a mapping");
+  return root;
+}
 
+void checkTopLevelKeys(const Reader& reader, const YAML::Node& root) {
   reader.checkKeys(
       root, "", {"format", "name", "units", "body", "include", "branches", "segments", "points"});
   if (YAML::Node format = reader.child(root, "", "format", false)) {
     const std::string f = reader.text(format, "format");
     if (f != "dhsim-avatar") reader.fail("format", "'" + f + "': expected 'dhsim-avatar'");
   }
-  AvatarDescription mine;
-  double angle_scale = 1.0;
-  readUnits(reader, root, mine, angle_scale);
+}
 
-  if (YAML::Node include = reader.child(root, "", "include", false)) {
-    const std::filesystem::path base = std::filesystem::path(path).parent_path();
-    const std::string included = (base / reader.text(include, "include")).string();
-    readFile(included, out, chain);
-    if (out.length_unit != mine.length_unit || out.mass_unit != mine.mass_unit) {
-      reader.fail("units", "differ from those of the included file " + included);
-    }
-  } else {
-    out.length_unit = mine.length_unit;
-    out.mass_unit = mine.mass_unit;
-  }
-  out.source = path;
-
+/// The optional body of a file scaled to one.
+void readBody(const Reader& reader, const YAML::Node& root, AvatarDescription& out) {
   if (YAML::Node body = reader.child(root, "", "body", false)) {
     BodyDimensions dims;
     try {
@@ -245,7 +240,10 @@ void readFile(const std::string& path, AvatarDescription& out, std::vector<std::
     }
     out.body = dims;
   }
+}
 
+void readBranches(const Reader& reader, const YAML::Node& root, double angle_scale,
+                  AvatarDescription& out) {
   YAML::Node branches = reader.child(root, "", "branches", true);
   if (!branches.IsSequence()) reader.fail("branches", "expected a list");
   for (size_t b = 0; b < branches.size(); ++b) {
@@ -263,16 +261,22 @@ void readFile(const std::string& path, AvatarDescription& out, std::vector<std::
     }
     out.branches.push_back(std::move(branch));
   }
+}
 
-  auto replaceOrAdd = [](auto& list, auto item) {
-    for (auto& existing : list) {
-      if (existing.name == item.name) {
-        existing = std::move(item);
-        return;
-      }
+/// Replaces the item of `list` with item's name, or appends item.
+template <class List, class Item>
+void replaceOrAdd(List& list, Item item) {
+  for (auto& existing : list) {
+    if (existing.name == item.name) {
+      existing = std::move(item);
+      return;
     }
-    list.push_back(std::move(item));
-  };
+  }
+  list.push_back(std::move(item));
+}
+
+/// The file's segments, replacing those of an included file with the same name.
+void readSegments(const Reader& reader, const YAML::Node& root, AvatarDescription& out) {
   if (YAML::Node segments = reader.child(root, "", "segments", false)) {
     if (!segments.IsSequence()) reader.fail("segments", "expected a list");
     std::set<std::string> here_names;
@@ -284,6 +288,10 @@ void readFile(const std::string& path, AvatarDescription& out, std::vector<std::
       replaceOrAdd(out.segments, std::move(seg));
     }
   }
+}
+
+/// The file's points, replacing those of an included file with the same name.
+void readPoints(const Reader& reader, const YAML::Node& root, AvatarDescription& out) {
   if (YAML::Node points = reader.child(root, "", "points", false)) {
     if (!points.IsSequence()) reader.fail("points", "expected a list");
     std::set<std::string> here_names;
@@ -293,15 +301,43 @@ void readFile(const std::string& path, AvatarDescription& out, std::vector<std::
       point.name = reader.text(reader.child(points[p], field, "name", true), field + ".name");
       const std::string here = field + " (" + point.name + ")";
       point.frame = reader.text(reader.child(points[p], here, "frame", true), here + ".frame");
-      point.position =
-          reader.vector3(reader.child(points[p], here, "position", true), here + ".position",
-                         "points[].position");
+      point.position = reader.vector3(reader.child(points[p], here, "position", true),
+                                      here + ".position", "points[].position");
       if (!here_names.insert(point.name).second) {
         reader.fail(field + ".name", "duplicate name '" + point.name + "'");
       }
       replaceOrAdd(out.points, std::move(point));
     }
   }
+}
+
+/// Reads `path` into `out`; `chain` holds the files that include it, outermost first.
+void readFile(const std::string& path, AvatarDescription& out, std::vector<std::string>& chain) {
+  enterFile(path, chain);
+  Reader reader(path, &avatarFileRanges());
+  const YAML::Node root = loadAvatarYaml(reader, path);
+  checkTopLevelKeys(reader, root);
+  AvatarDescription mine;
+  double angle_scale = 1.0;
+  readUnits(reader, root, mine, angle_scale);
+
+  if (YAML::Node include = reader.child(root, "", "include", false)) {
+    const std::filesystem::path base = std::filesystem::path(path).parent_path();
+    const std::string included = (base / reader.text(include, "include")).string();
+    readFile(included, out, chain);
+    if (out.length_unit != mine.length_unit || out.mass_unit != mine.mass_unit) {
+      reader.fail("units", "differ from those of the included file " + included);
+    }
+  } else {
+    out.length_unit = mine.length_unit;
+    out.mass_unit = mine.mass_unit;
+  }
+  out.source = path;
+
+  readBody(reader, root, out);
+  readBranches(reader, root, angle_scale, out);
+  readSegments(reader, root, out);
+  readPoints(reader, root, out);
   chain.pop_back();
 }
 
