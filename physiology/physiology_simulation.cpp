@@ -130,9 +130,8 @@ InputTable buildInputTable(const PhysiologyModel& model, const Scenario& scenari
   return table;
 }
 
-}  // namespace
-
-PhysiologyResult simulatePhysiology(const Scenario& scenario, const SimulationOptions& options) {
+/// Validates the scenario and the options; a motion must have been resolved into demand samples.
+void checkSimulationInputs(const Scenario& scenario, const SimulationOptions& options) {
   validateScenario(scenario);
   if (scenario.motion) {
     throw std::invalid_argument("simulatePhysiology: motion.file = '" + scenario.motion->file +
@@ -147,11 +146,24 @@ PhysiologyResult simulatePhysiology(const Scenario& scenario, const SimulationOp
         "simulatePhysiology: output_interval_s = " + std::to_string(options.output_interval_s) +
         ": must be finite and >= 0");
   }
-  PhysiologyModel model(scenario.person, options.model);
-  PhysiologyResult result;
+}
 
-  // Segment boundaries: demand samples, environment changes, drinks, ad libitum times.
+/// The times of a simulation, s.
+struct TimeGrid {
+  /// Ends of the input segments: demand samples, environment changes, drinks, ad libitum times
+  /// and the duration (for duration 0: one empty segment, the start only).
+  std::vector<double> cuts;
+  /// Times a drink may be taken.
   std::vector<double> drink_times;
+  /// Reported times: the segment boundaries and the output grid.
+  std::vector<double> outputs;
+};
+
+TimeGrid timeGrid(const Scenario& scenario, const SimulationOptions& options) {
+  TimeGrid grid;
+  std::vector<double>& drink_times = grid.drink_times;
+  std::vector<double>& cuts = grid.cuts;
+  std::vector<double>& outputs = grid.outputs;
   for (const auto& d : scenario.drinks) drink_times.push_back(d.time_s);
   if (scenario.ad_libitum) {
     for (int k = 1; k * scenario.ad_libitum->interval_s < scenario.duration_s; ++k) {
@@ -161,139 +173,220 @@ PhysiologyResult simulatePhysiology(const Scenario& scenario, const SimulationOp
   std::vector<double> cut_times = drink_times;
   for (const auto& d : scenario.demand) cut_times.push_back(d.time_s);
   for (const auto& e : scenario.environment_changes) cut_times.push_back(e.time_s);
-  std::vector<double> cuts = timesInRange(cut_times, scenario.duration_s);
+  cuts = timesInRange(cut_times, scenario.duration_s);
   drink_times = timesInRange(drink_times, scenario.duration_s);
-  // Reported times: the segment boundaries and the output grid.
-  std::vector<double> outputs = cuts;
-  if (cuts.empty()) cuts.push_back(0.0);  // duration 0: one empty segment, the start only
+  outputs = cuts;
+  if (cuts.empty()) cuts.push_back(0.0);
   if (options.output_interval_s > 0.0) {
     for (int k = 1; k * options.output_interval_s < scenario.duration_s; ++k) {
       outputs.push_back(k * options.output_interval_s);
     }
     outputs = timesInRange(outputs, scenario.duration_s);
   }
-  result.samples.reserve(outputs.size() + 1);
+  return grid;
+}
 
-  const InputTable table = buildInputTable(model, scenario, cuts);
-  const std::vector<InputSegment>& segments = table.segments;
-  const size_t num_segments = segments.size();
-  // A stretch ends where the inputs jump or a drink may be taken; CVODE stops there.
-  auto breaksAfter = [&](size_t i) {
-    if (i + 1 >= num_segments) return true;
+/// Where CVODE stops along the input table, and where it restarts.
+struct Stretches {
+  const InputTable& table;
+  const std::vector<double>& drink_times;
+
+  /// A stretch ends where the inputs jump or a drink may be taken; CVODE stops there.
+  bool breaksAfter(size_t i) const {
+    const std::vector<InputSegment>& segments = table.segments;
+    if (i + 1 >= segments.size()) return true;
     if (!(segments[i].end == segments[i + 1].begin)) return true;
     return std::binary_search(drink_times.begin(), drink_times.end(), segments[i].t1_s);
-  };
-  // A jump in the environment, the kind of demand or a target load restarts CVODE (a load step
-  // drives the stiff 3CC controller, which restarting resolves in fewer steps); a new rate or
-  // speed of the same kind (say 1 s samples of a march) is left to CVODE's step control.
-  auto restartsAfter = [&](size_t i) {
+  }
+
+  /// A jump in the environment, the kind of demand or a target load restarts CVODE (a load step
+  /// drives the stiff 3CC controller, which restarting resolves in fewer steps); a new rate or
+  /// speed of the same kind (say 1 s samples of a march) is left to CVODE's step control.
+  bool restartsAfter(size_t i) const {
+    const std::vector<InputSegment>& segments = table.segments;
     const size_t j = i + 1;
     return table.environment[i] != table.environment[j] ||
            table.demand[i]->kind != table.demand[j]->kind ||
            segments[i].end.target_load != segments[j].begin.target_load;
-  };
+  }
+};
 
-  const auto init = model.initialState();
-  std::vector<double> y(init.begin(), init.end());
-  size_t drink_i = 0;
-  double drunk_L = 0.0;
-  int ad_libitum_k = 1;
-  auto applyDrinks = [&](double t_s) {
+/// The water drunk along the timeline: the scheduled drinks and those of the ad libitum rule.
+class Drinking {
+ public:
+  explicit Drinking(const Scenario& scenario) : scenario_(scenario) {}
+
+  /// Takes the drinks due by t_s, the ad libitum one from the water deficit in state y; each into
+  /// result.drinks. True if any was taken.
+  bool apply(double t_s, PhysiologyModel& model, const std::vector<double>& y,
+             PhysiologyResult& result) {
     bool any = false;
-    while (drink_i < scenario.drinks.size() && scenario.drinks[drink_i].time_s <= t_s) {
-      drunk_L += scenario.drinks[drink_i].volume_L;
-      result.drinks.push_back(scenario.drinks[drink_i]);
-      ++drink_i;
+    while (drink_i_ < scenario_.drinks.size() && scenario_.drinks[drink_i_].time_s <= t_s) {
+      drunk_L_ += scenario_.drinks[drink_i_].volume_L;
+      result.drinks.push_back(scenario_.drinks[drink_i_]);
+      ++drink_i_;
       any = true;
     }
-    if (scenario.ad_libitum && t_s >= ad_libitum_k * scenario.ad_libitum->interval_s) {
-      ++ad_libitum_k;
-      model.setDrunk(drunk_L);
+    if (scenario_.ad_libitum && t_s >= ad_libitum_k_ * scenario_.ad_libitum->interval_s) {
+      ++ad_libitum_k_;
+      model.setDrunk(drunk_L_);
       const double volume_L =
-          std::clamp(model.waterDeficit_L(y.data()) - scenario.ad_libitum->tolerated_deficit_L, 0.0,
-                     scenario.ad_libitum->max_volume_L);
+          std::clamp(model.waterDeficit_L(y.data()) - scenario_.ad_libitum->tolerated_deficit_L,
+                     0.0, scenario_.ad_libitum->max_volume_L);
       if (volume_L > 0.0) {
-        drunk_L += volume_L;
+        drunk_L_ += volume_L;
         result.drinks.push_back({t_s, volume_L});
         any = true;
       }
     }
     return any;
-  };
+  }
 
-  applyDrinks(0.0);
-  model.setDrunk(drunk_L);
+  /// Water drunk so far, L.
+  double drunkL() const { return drunk_L_; }
+
+ private:
+  const Scenario& scenario_;
+  size_t drink_i_ = 0;
+  double drunk_L_ = 0.0;
+  int ad_libitum_k_ = 1;
+};
+
+/// Integrates stretch by stretch, recording the samples at the output times, the events as their
+/// functions cross zero, and calling `progress`.
+class TimelineIntegration {
+ public:
+  TimelineIntegration(PhysiologyModel& model, CvodeIntegrator& integrator,
+                      const SimulationOptions& options, const std::vector<double>& outputs,
+                      const Drinking& drinking, std::vector<double>& y, PhysiologyResult& result)
+      : model_(model),
+        integrator_(integrator),
+        options_(options),
+        outputs_(outputs),
+        drinking_(drinking),
+        y_(y),
+        result_(result),
+        next_report_s_(options.progress_interval_s) {
+    model_.eventFunctions(0.0, y_.data(), g_.data());
+    for (int i = 0; i < kNumEvents; ++i) beyond_[i] = g_[i] > 0.0;
+  }
+
+  /// Integrates to the end of the stretch, stop_s, or to where the person leaves the model's
+  /// range (result.out_of_range).
+  void integrateStretch(double stop_s) {
+    while (true) {
+      double target_s = stop_s;
+      if (output_i_ < outputs_.size() && outputs_[output_i_] < target_s)
+        target_s = outputs_[output_i_];
+      if (options_.progress && next_report_s_ < target_s) target_s = next_report_s_;
+      const IntegrationResult step = integrator_.advanceTo(target_s, stop_s);
+      t_s_ = step.t_s;
+      y_ = integrator_.state();
+      recordEvents(step);
+      if (result_.out_of_range) {
+        result_.samples.push_back(timelineSample(model_, t_s_, y_, drinking_.drunkL()));
+        break;
+      }
+      if (options_.progress && t_s_ >= next_report_s_) {
+        options_.progress(t_s_);
+        last_report_s_ = t_s_;
+        next_report_s_ =
+            (std::floor(t_s_ / options_.progress_interval_s) + 1.0) * options_.progress_interval_s;
+      }
+      if (step.event && t_s_ < target_s) continue;
+      while (output_i_ < outputs_.size() && outputs_[output_i_] <= t_s_) {
+        if (outputs_[output_i_] == t_s_)
+          result_.samples.push_back(timelineSample(model_, t_s_, y_, drinking_.drunkL()));
+        ++output_i_;
+      }
+      if (t_s_ >= stop_s) break;
+    }
+  }
+
+  /// The last progress call, at the end of the timeline.
+  void finishProgress() const {
+    if (options_.progress && t_s_ != last_report_s_) options_.progress(t_s_);
+  }
+
+  double time() const { return t_s_; }
+
+ private:
+  /// Each event function that crossed into its limit at the step's end is an event.
+  void recordEvents(const IntegrationResult& step) {
+    model_.eventFunctions(t_s_, y_.data(), g_.data());
+    for (int i = 0; i < kNumEvents; ++i) {
+      const bool now = step.event && i == step.event_index ? !beyond_[i] : g_[i] > 0.0;
+      if (now && !beyond_[i]) {
+        result_.events.push_back({eventName(i), t_s_});
+        if (leavesModelRange(i) && !result_.out_of_range)
+          result_.out_of_range = result_.events.back();
+      }
+      beyond_[i] = now;
+    }
+  }
+
+  PhysiologyModel& model_;
+  CvodeIntegrator& integrator_;
+  const SimulationOptions& options_;
+  const std::vector<double>& outputs_;
+  const Drinking& drinking_;
+  std::vector<double>& y_;
+  PhysiologyResult& result_;
+  std::array<bool, kNumEvents> beyond_{};
+  std::array<double, kNumEvents> g_{};
+  double t_s_ = 0.0;
+  double next_report_s_;
+  double last_report_s_ = -1.0;
+  size_t output_i_ = 0;
+};
+
+}  // namespace
+
+PhysiologyResult simulatePhysiology(const Scenario& scenario, const SimulationOptions& options) {
+  checkSimulationInputs(scenario, options);
+  PhysiologyModel model(scenario.person, options.model);
+  PhysiologyResult result;
+  const TimeGrid grid = timeGrid(scenario, options);
+  result.samples.reserve(grid.outputs.size() + 1);
+
+  const InputTable table = buildInputTable(model, scenario, grid.cuts);
+  const std::vector<InputSegment>& segments = table.segments;
+  const size_t num_segments = segments.size();
+  const Stretches stretches{table, grid.drink_times};
+
+  const auto init = model.initialState();
+  std::vector<double> y(init.begin(), init.end());
+  Drinking drinking(scenario);
+  drinking.apply(0.0, model, y, result);
+  model.setDrunk(drinking.drunkL());
   size_t first = 0;
   size_t last = 0;  // the stretch: segments [first, last]
-  while (!breaksAfter(last)) ++last;
+  while (!stretches.breaksAfter(last)) ++last;
   model.setInputSegments(segments.data(), last - first + 1);
   CvodeIntegrator integrator(model, options.cvode);
   integrator.initialize(0.0, y);
-  result.samples.push_back(timelineSample(model, 0.0, y, drunk_L));
+  result.samples.push_back(timelineSample(model, 0.0, y, drinking.drunkL()));
 
-  std::array<bool, kNumEvents> beyond{};
-  std::array<double, kNumEvents> g{};
-  model.eventFunctions(0.0, y.data(), g.data());
-  for (int i = 0; i < kNumEvents; ++i) beyond[i] = g[i] > 0.0;
-
-  double t_s = 0.0;
-  double next_report_s = options.progress_interval_s;
-  double last_report_s = -1.0;
-  size_t output_i = 0;
+  TimelineIntegration run(model, integrator, options, grid.outputs, drinking, y, result);
   while (true) {
-    const double stop_s = segments[last].t1_s;
-    while (true) {
-      double target_s = stop_s;
-      if (output_i < outputs.size() && outputs[output_i] < target_s) target_s = outputs[output_i];
-      if (options.progress && next_report_s < target_s) target_s = next_report_s;
-      const IntegrationResult step = integrator.advanceTo(target_s, stop_s);
-      t_s = step.t_s;
-      y = integrator.state();
-      model.eventFunctions(t_s, y.data(), g.data());
-      for (int i = 0; i < kNumEvents; ++i) {
-        const bool now = step.event && i == step.event_index ? !beyond[i] : g[i] > 0.0;
-        if (now && !beyond[i]) {
-          result.events.push_back({eventName(i), t_s});
-          if (leavesModelRange(i) && !result.out_of_range)
-            result.out_of_range = result.events.back();
-        }
-        beyond[i] = now;
-      }
-      if (result.out_of_range) {
-        result.samples.push_back(timelineSample(model, t_s, y, drunk_L));
-        break;
-      }
-      if (options.progress && t_s >= next_report_s) {
-        options.progress(t_s);
-        last_report_s = t_s;
-        next_report_s =
-            (std::floor(t_s / options.progress_interval_s) + 1.0) * options.progress_interval_s;
-      }
-      if (step.event && t_s < target_s) continue;
-      while (output_i < outputs.size() && outputs[output_i] <= t_s) {
-        if (outputs[output_i] == t_s)
-          result.samples.push_back(timelineSample(model, t_s, y, drunk_L));
-        ++output_i;
-      }
-      if (t_s >= stop_s) break;
-    }
+    run.integrateStretch(segments[last].t1_s);
     if (result.out_of_range || last + 1 >= num_segments) break;
-    bool restart = restartsAfter(last);
-    if (applyDrinks(t_s)) {
-      model.setDrunk(drunk_L);
+    bool restart = stretches.restartsAfter(last);
+    if (drinking.apply(run.time(), model, y, result)) {
+      model.setDrunk(drinking.drunkL());
       restart = true;
     }
     first = last + 1;
     last = first;
-    while (!breaksAfter(last)) ++last;
+    while (!stretches.breaksAfter(last)) ++last;
     model.setInputSegments(segments.data() + first, last - first + 1);
     if (restart) {
       result.steps += integrator.numSteps();
       result.rhs_evaluations += integrator.numRhsEvaluations();
-      integrator.initialize(t_s, y);
+      integrator.initialize(run.time(), y);
     }
   }
-  if (options.progress && t_s != last_report_s) options.progress(t_s);
+  run.finishProgress();
   result.steps += integrator.numSteps();
   result.rhs_evaluations += integrator.numRhsEvaluations();
   return result;
