@@ -84,16 +84,30 @@ void InverseDynamicsDerivatives::addExternalForceDerivatives(
 void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& u,
                                          const Eigen::VectorXd& udot,
                                          const std::vector<TwinPointLoad>& loads) {
-  const int n = twin_.numDofs(), nf = twin_.numFrames();
+  const int n = twin_.numDofs();
   if (q.size() != n || u.size() != n || udot.size() != n)
     throw std::invalid_argument(
         "InverseDynamicsDerivatives::compute: q, u and udot need numDofs entries");
-  const std::vector<TwinFrame>& frames = twin_.frames();
   twinPositions(twin_, q.data(), positions_);
   const SpatialVector a_ground = spatial(Eigen::Vector3d::Zero(), -twin_.gravity_G_m_s2());
+  computeMotionAndInertia(u, udot, a_ground);
+  clearDerivatives();
+  addContactWrenches();
+  addPointLoadWrenches(loads);
+  for (int j : touched_) {
+    external_[j] = frame_wrench_[j];
+    addExternalForceDerivatives(j, frame_wrench_[j], frame_wrench_by_q_[j], frame_wrench_by_u_[j]);
+  }
+  accumulateSubtrees();
+  addRigidBodyDerivatives(a_ground);
+  addPassiveJoints(q, u);
+}
 
-  // Spatial axes, velocities, accelerations; each frame's inertia, momentum, inertial force and
-  // bias matrix (v x*) I - I (v x).
+void InverseDynamicsDerivatives::computeMotionAndInertia(const Eigen::VectorXd& u,
+                                                         const Eigen::VectorXd& udot,
+                                                         const SpatialVector& a_ground) {
+  const int nf = twin_.numFrames();
+  const std::vector<TwinFrame>& frames = twin_.frames();
   for (int f = 0; f < nf; ++f) {
     const TwinFrame& row = frames[f];
     const int parent = row.parent;
@@ -145,7 +159,9 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
     B.bottomLeftCorner<3, 3>() = -K;
     B.bottomRightCorner<3, 3>().setZero();
   }
+}
 
+void InverseDynamicsDerivatives::clearDerivatives() {
   tau_q_.setZero();
   tau_u_.setZero();
   mass_.setZero();
@@ -156,8 +172,10 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
     is_touched_[j] = 0;
   }
   touched_.clear();
+}
 
-  // Contact: the wrench about the ground origin and its derivatives.
+void InverseDynamicsDerivatives::addContactWrenches() {
+  const std::vector<TwinFrame>& frames = twin_.frames();
   for (const ContactSphereInfo& s : twin_.contactSpheres()) {
     const int j = s.frame;
     const SpatialVector& v_j = velocity_[j];
@@ -197,8 +215,9 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
       frame_wrench_by_u_[j].col(a) += g.middleCols<3>(3) * s_k.head<3>() + g.rightCols<3>() * dp;
     }
   }
+}
 
-  // Point loads: constant force and moment at a point moving with its frame.
+void InverseDynamicsDerivatives::addPointLoadWrenches(const std::vector<TwinPointLoad>& loads) {
   const models::AvatarModel& m = twin_.model();
   for (const TwinPointLoad& load : loads) {
     const models::Point& point = m.points()[load.point];
@@ -212,12 +231,11 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
           pointVelocity(axis_[path[a]], x).cross(load.force_G_N);
     }
   }
-  for (int j : touched_) {
-    external_[j] = frame_wrench_[j];
-    addExternalForceDerivatives(j, frame_wrench_[j], frame_wrench_by_q_[j], frame_wrench_by_u_[j]);
-  }
+}
 
-  // Composites over each subtree, and tau.
+void InverseDynamicsDerivatives::accumulateSubtrees() {
+  const int n = twin_.numDofs(), nf = twin_.numFrames();
+  const std::vector<TwinFrame>& frames = twin_.frames();
   for (int f = nf - 1; f >= 0; --f) {
     const TwinFrame& row = frames[f];
     if (row.dof >= 0) tau_[row.dof] = axis_[row.dof].dot(inertial_force_[f] - external_[f]);
@@ -235,8 +253,11 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
     axis_bias_[k] = bias_[f].transpose() * axis_[k];
     axis_momentum_[k] = crossForce(axis_[k], momentum_[f]);
   }
+}
 
-  // The rigid bodies' derivatives, DOF k by DOF k.
+void InverseDynamicsDerivatives::addRigidBodyDerivatives(const SpatialVector& a_ground) {
+  const int n = twin_.numDofs();
+  const std::vector<TwinFrame>& frames = twin_.frames();
   for (int k = 0; k < n; ++k) {
     const int f = twin_.dofFrames()[k];
     const int parent = frames[f].parent;
@@ -261,7 +282,10 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
       mass_(i, k) = axis_inertia_[i].dot(s);
     }
   }
+}
 
+void InverseDynamicsDerivatives::addPassiveJoints(const Eigen::VectorXd& q,
+                                                  const Eigen::VectorXd& u) {
   for (const PassiveJoint& p : twin_.passiveJoints()) {
     const Dual<2> moment =
         twinPassiveMoment(p, Dual<2>::variable(q[p.dof], 0), Dual<2>::variable(u[p.dof], 1));

@@ -42,6 +42,26 @@ class InverseDynamicsDerivatives {
   const Eigen::MatrixXd& massMatrix() const { return mass_; }
 
  private:
+  /// Spatial axes, velocities and accelerations of every frame at the positions of the last
+  /// twinPositions() and speeds u, udot (dim numDofs); each frame's own inertia, momentum,
+  /// inertial force and bias matrix (v x*) I - I (v x). a_ground: the ground's acceleration
+  /// (gravity reversed).
+  void computeMotionAndInertia(const Eigen::VectorXd& u, const Eigen::VectorXd& udot,
+                               const SpatialVector& a_ground);
+  /// Zeroes the derivatives and the external wrenches of the last evaluation.
+  void clearDerivatives();
+  /// The contact spheres' wrenches about the ground origin and their derivatives.
+  void addContactWrenches();
+  /// The point loads' wrenches (constant force and moment at a point moving with its frame) and
+  /// their derivatives.
+  void addPointLoadWrenches(const std::vector<TwinPointLoad>& loads);
+  /// The composites over each subtree (inertia, bias, momentum, inertial and external force), tau,
+  /// and per DOF Ic S, Bc^T S and S x* h.
+  void accumulateSubtrees();
+  /// The rigid bodies' derivatives and the mass matrix, DOF k by DOF k.
+  void addRigidBodyDerivatives(const SpatialVector& a_ground);
+  /// The passive joints' moments and their derivatives by q and u (dim numDofs).
+  void addPassiveJoints(const Eigen::VectorXd& q, const Eigen::VectorXd& u);
   /// Marks a frame as carrying external forces in this evaluation.
   void touch(int frame);
   /// Adds the derivatives of the external wrench phi on a frame, which depends on q and u through
