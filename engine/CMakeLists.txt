@@ -15,6 +15,7 @@ add_library(dhsim_engine
   optimal_control/collocation_hessian.cpp
   optimal_control/collocation_jacobian.cpp
   optimal_control/collocation_nlp.cpp
+  optimal_control/collocation_nlp_setup.cpp
   optimal_control/goals/collocation_goal.cpp
   optimal_control/goals/discomfort_goal.cpp
   optimal_control/goals/capacity_effort_goal.cpp

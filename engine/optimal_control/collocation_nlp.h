@@ -1,8 +1,10 @@
 #pragma once
 // The direct-collocation NLP of an OcpProblem (internal to engine/optimal_control; collocation.h
-// is the public face). Its member functions live in three files: collocation_nlp.cpp (set-up,
-// bounds, objective from the goals, constraints), collocation_jacobian.cpp (the constraint
-// Jacobian's pattern and values) and collocation_hessian.cpp (the Hessian of the Lagrangian).
+// is the public face). Its member functions live in four files: collocation_nlp_setup.cpp (the
+// problem checked, the layout, the goals, the constraint rows' set-up), collocation_nlp.cpp
+// (bounds, initial guess, objective from the goals, constraints, scaling), collocation_jacobian.cpp
+// (the constraint Jacobian's pattern and values) and collocation_hessian.cpp (the Hessian of the
+// Lagrangian).
 
 #include <Simbody.h>
 
@@ -166,6 +168,35 @@ class CollocationNlp : public NlpProblem {
     int p_ = -1;
     bool loaded_ = false;
   };
+
+  /// Checks the duration (fixed, or free within its bounds: free_time_), the intervals and that
+  /// there are free DOFs.
+  void checkDurationAndMesh();
+
+  /// The names of the per-DOF maps (initial and final values, torque scales and bounds, heat), the
+  /// torque bounds' order and the metabolic goal's smoothing and work efficiencies.
+  void checkNamedValues() const;
+
+  /// The collocation points' quadrature weights and time fractions for a motion of unit duration.
+  void setUpLayout();
+
+  /// Per free DOF: whether it is global, its maintenance heat and its torque scale.
+  void setUpTorqueScales();
+
+  /// Effort normalized by capacity needs strength-limited actuators and the limited-memory Hessian.
+  void checkCapacityEffort() const;
+
+  /// The projectile range goal's point and the gravity of its flight.
+  void setUpProjectileRange(const models::AvatarModel& model);
+
+  /// The free DOFs that get strength-limit rows.
+  void setUpStrengthRows();
+
+  /// The point tracking goal's points and the joint reference's column of each free DOF.
+  void setUpTracking(const models::AvatarModel& model);
+
+  /// One workspace per thread (CollocationOptions::threads; at most one per collocation point).
+  void setUpWorkspaces();
 
   /// The objective's terms, one per goal of the problem.
   void makeGoals();
