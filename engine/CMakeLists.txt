@@ -1,5 +1,8 @@
 add_library(dhsim_engine
   multibody/avatar_system.cpp
+  multibody/avatar_system_forces.cpp
+  multibody/avatar_system_queries.cpp
+  multibody/avatar_tree_plan.cpp
   multibody/dual_inverse_dynamics_derivatives.cpp
   multibody/external_load_force.cpp
   multibody/ground_contact.cpp
