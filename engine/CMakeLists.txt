@@ -34,8 +34,13 @@ add_library(dhsim_engine
   optimal_control/hermite_simpson_transcription.cpp
   optimal_control/ipopt_solver.cpp
   optimal_control/trapezoidal_transcription.cpp
+  posture/closest_posture.cpp
   posture/human_performance_measures.cpp
+  posture/obstacle_box_norm.cpp
+  posture/posture_nlp.cpp
+  posture/posture_nlp_hessian.cpp
   posture/posture_prediction.cpp
+  posture/resolved_posture_problem.cpp
 )
 target_include_directories(dhsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_engine
