@@ -1,5 +1,8 @@
 add_library(dhsim_engine
   multibody/avatar_system.cpp
+  multibody/avatar_system_forces.cpp
+  multibody/avatar_system_queries.cpp
+  multibody/avatar_tree_plan.cpp
   multibody/dual_inverse_dynamics_derivatives.cpp
   multibody/external_load_force.cpp
   multibody/ground_contact.cpp
@@ -15,6 +18,7 @@ add_library(dhsim_engine
   optimal_control/collocation_hessian.cpp
   optimal_control/collocation_jacobian.cpp
   optimal_control/collocation_nlp.cpp
+  optimal_control/collocation_nlp_setup.cpp
   optimal_control/goals/collocation_goal.cpp
   optimal_control/goals/discomfort_goal.cpp
   optimal_control/goals/capacity_effort_goal.cpp
@@ -30,8 +34,13 @@ add_library(dhsim_engine
   optimal_control/hermite_simpson_transcription.cpp
   optimal_control/ipopt_solver.cpp
   optimal_control/trapezoidal_transcription.cpp
+  posture/closest_posture.cpp
   posture/human_performance_measures.cpp
+  posture/obstacle_box_norm.cpp
+  posture/posture_nlp.cpp
+  posture/posture_nlp_hessian.cpp
   posture/posture_prediction.cpp
+  posture/resolved_posture_problem.cpp
 )
 target_include_directories(dhsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_engine
