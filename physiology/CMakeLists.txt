@@ -24,6 +24,7 @@ add_library(dhsim_physiology STATIC
   joint_group.cpp
   metabolic_equations.cpp
   motion_demand.cpp
+  muscle_pool_load.cpp
   person.cpp
   person_strength.cpp
   physiology_model.cpp

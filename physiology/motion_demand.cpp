@@ -4,8 +4,10 @@
 #include <cmath>
 #include <string>
 
+#include "models/joint_metabolic_cost.h"
 #include "physiology/checks.h"
 #include "physiology/metabolic_equations.h"
+#include "physiology/muscle_pool_load.h"
 
 namespace dhsim::physiology {
 
@@ -63,8 +65,9 @@ std::vector<DemandSample> demandFromMotion(const std::vector<MotionDof>& dofs,
         detail::failField(where, "torque_Nm/speed_rad_s" + row + "[" + std::to_string(i) + "]",
                           std::isfinite(tau) ? qd : tau, "must be finite");
       }
-      rate_W += std::fabs(tau * qd) + dofs[i].maintenance_W_Nm * std::fabs(tau);
-      double strength_Nm = dofs[i].max_torque_Nm;
+      const models::JointMetabolicCost cost{1.0, 1.0, dofs[i].maintenance_W_Nm};
+      rate_W += cost.workRate_W(tau, qd) + cost.maintenanceRate_W(tau);
+      double dof_load = 0.0;
       if (dofs[i].strength) {
         if (motion.angle_rad[k].size() != dofs.size()) {
           detail::failField(where, "angle_rad" + row + ".size()",
@@ -76,13 +79,10 @@ std::vector<DemandSample> demandFromMotion(const std::vector<MotionDof>& dofs,
           detail::failField(where, "angle_rad" + row + "[" + std::to_string(i) + "]", q,
                             "must be finite");
         }
-        const int s = dofs[i].strength_dof;
-        strength_Nm = tau >= 0.0 ? dofs[i].strength->maxTorque(s, q, qd)
-                                 : -dofs[i].strength->minTorque(s, q, qd);
+        dof_load = dofLoad(*dofs[i].strength, dofs[i].strength_dof, q, qd, tau);
+      } else {
+        dof_load = poolLoad(std::fabs(tau), dofs[i].max_torque_Nm);
       }
-      const double tau_abs = std::fabs(tau);
-      const double dof_load =
-          tau_abs == 0.0 ? 0.0 : (strength_Nm > tau_abs ? tau_abs / strength_Nm : 1.0);
       double& load = d.target_load[static_cast<int>(dofs[i].group)];
       load = std::max(load, dof_load);
     }

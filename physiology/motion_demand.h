@@ -44,9 +44,10 @@ struct MotionSamples {
 };
 
 /// One demand sample per motion sample: metabolic rate
-/// E_dot = sum_i |tau_i qd_i| + sum_i h_i |tau_i| + basal_W (Santos estimate, methods.md), and
-/// each joint group's target load = the largest load of its DOFs, |tau_i| / strength_i (capped at
-/// 1), the strength being max_torque_Nm or the dynamic strength of MotionDof::strength.
+/// E_dot = sum_i |tau_i qd_i| + sum_i h_i |tau_i| + basal_W (the Santos estimate,
+/// models/joint_metabolic_cost.h, at efficiency 1), and each joint group's target load = the
+/// largest load of its DOFs (muscle_pool_load.h: |tau_i| / strength_i, capped at 1), the strength
+/// being max_torque_Nm or the dynamic strength of MotionDof::strength.
 /// Times are shifted so that the first sample is at 0; each sample ramps linearly into the next
 /// (the last holds). Throws std::invalid_argument naming the field for mismatched sizes, times out
 /// of order, non-finite values, h < 0, strength <= 0 or basal_W <= 0.

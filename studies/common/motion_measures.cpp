@@ -4,34 +4,36 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "models/joint_metabolic_cost.h"
 #include "physiology/motion_demand.h"
 #include "physiology/person.h"
 
 namespace dhsim::studies {
 
-engine::Trajectory metabolicRate(const engine::OcpProblem& problem,
+engine::Trajectory metabolicRate(const engine::AvatarSystem& avatar,
+                                 const engine::OcpProblem& problem,
                                  const engine::Trajectory& solution) {
   engine::Trajectory out({"metabolic/mechanical_W", "metabolic/maintenance_W", "metabolic/basal_W",
                           "metabolic/total_W"});
   std::vector<int> tau, u;
-  std::vector<double> heat;
+  std::vector<models::JointMetabolicCost> cost;
   for (const std::string& name : problem.free_dofs) {
+    if (avatar.isGlobalDof(avatar.model().dofIndex(name))) continue;
     tau.push_back(solution.findColumn("tau/" + name));
     u.push_back(solution.findColumn("u/" + name));
     if (tau.back() < 0 || u.back() < 0)
       throw std::invalid_argument("metabolicRate: the solution lacks tau/ or u/ of " + name);
     auto it = problem.maintenance_heat.find(name);
-    heat.push_back(it == problem.maintenance_heat.end() ? problem.default_maintenance_heat
-                                                        : it->second);
+    cost.push_back(
+        {problem.positive_work_efficiency, problem.negative_work_efficiency,
+         it == problem.maintenance_heat.end() ? problem.default_maintenance_heat : it->second});
   }
   for (int row = 0; row < solution.numRows(); ++row) {
     double mechanical = 0.0, maintenance = 0.0;
     for (size_t i = 0; i < tau.size(); ++i) {
       const double torque = solution.value(row, tau[i]);
-      const double power = torque * solution.value(row, u[i]);
-      mechanical += power > 0.0 ? power / problem.positive_work_efficiency
-                                : -power / problem.negative_work_efficiency;
-      maintenance += heat[i] * std::abs(torque);
+      mechanical += cost[i].workRate_W(torque, solution.value(row, u[i]));
+      maintenance += cost[i].maintenanceRate_W(torque);
     }
     out.append(solution.time_s()[row],
                Eigen::Vector4d(mechanical, maintenance, problem.basal_rate_W,

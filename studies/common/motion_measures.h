@@ -6,17 +6,20 @@
 #include <string>
 #include <vector>
 
+#include "engine/multibody/avatar_system.h"
 #include "engine/optimal_control/ocp_problem.h"
 #include "engine/simulation/trajectory.h"
 #include "models/avatar_model.h"
 
 namespace dhsim::studies {
 
-/// The Santos metabolic rate (methods.md) at every row, without smoothing, W:
-/// metabolic/{mechanical,maintenance,basal,total}_W, from the tau/ and u/ columns and the
-/// problem's maintenance heat, basal rate and work efficiencies (mechanical: the metabolic cost of
-/// the joints' positive and negative work, sum_i P_i+ / eta+ + P_i- / eta-).
-engine::Trajectory metabolicRate(const engine::OcpProblem& problem,
+/// The Santos metabolic rate (models/joint_metabolic_cost.h) at every row, without smoothing, W:
+/// metabolic/{mechanical,maintenance,basal,total}_W, from the tau/ and u/ columns of the
+/// problem's free DOFs that `avatar` actuates (not its global DOFs, whose generalized forces are
+/// residuals, not muscle work) and the problem's maintenance heat, basal rate and work
+/// efficiencies. Throws std::invalid_argument for a free DOF without its tau/ or u/ column.
+engine::Trajectory metabolicRate(const engine::AvatarSystem& avatar,
+                                 const engine::OcpProblem& problem,
                                  const engine::Trajectory& solution);
 
 /// Trapezoidal integral of one column over time.

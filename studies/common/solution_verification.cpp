@@ -42,23 +42,9 @@ VerificationReport verifySolution(engine::AvatarSystem& avatar, const engine::Oc
   }
   Eigen::VectorXd q0 = problem.held_posture.size() ? problem.held_posture : model.neutralPosture();
 
-  controllers::PdGains gains{Eigen::VectorXd::Zero(model.numDofs()),
-                             Eigen::VectorXd::Zero(model.numDofs())};
-  {
-    SimTK::State posture = avatar.makeState();
-    Eigen::VectorXd inertia = Eigen::VectorXd::Zero(model.numDofs()), q = q0;
-    for (int row = 0; row < ref.numRows(); ++row) {
-      for (size_t i = 0; i < free.size(); ++i) q[free[i]] = ref.value(row, q_col[i]);
-      avatar.setQ(posture, q);
-      inertia = inertia.cwiseMax(avatar.massMatrix(posture).diagonal());
-    }
-    const double w = 2.0 * M_PI * o.feedback_frequency_hz;
-    for (int k : free) {
-      if (avatar.isGlobalDof(k)) continue;
-      gains.kp[k] = o.feedback_scale * inertia[k] * w * w;
-      gains.kd[k] = o.feedback_scale * 2.0 * o.feedback_damping_ratio * inertia[k] * w;
-    }
-  }
+  const controllers::PdGains gains = controllers::motionTrackingGains(
+      avatar, ref, problem.free_dofs, q0, o.feedback_frequency_hz, o.feedback_damping_ratio,
+      o.feedback_scale);
   avatar.setController(std::make_shared<controllers::TrackingController>(avatar, ref, gains));
 
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(model.numDofs());

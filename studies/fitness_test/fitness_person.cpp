@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "models/joint_strength.h"
+#include "physiology/muscle_pool_load.h"
 #include "studies/common/avatar_choice.h"
 #include "studies/common/equipment_spec.h"
 
@@ -75,11 +76,8 @@ std::map<physiology::JointGroup, GroupLoad> groupLoads(const engine::AvatarSyste
     if (avatar.isGlobalDof(k)) continue;
     const std::optional<physiology::JointGroup> group = physiology::jointGroupOfDof(dofs[i]);
     if (!group) continue;
-    double tau_min = 0.0, tau_max = 0.0;
-    strength.limitsAt(k, q[k], u.size() ? u[i] : 0.0, tau_min, tau_max);
-    const double tau = tau_Nm[i];
-    const double capacity = tau >= 0.0 ? tau_max : -tau_min;
-    const double fraction = capacity > 0.0 ? std::abs(tau) / capacity : INFINITY;
+    const double fraction =
+        physiology::dofLoad(strength, k, q[k], u.size() ? u[i] : 0.0, tau_Nm[i]);
     GroupLoad& g = out[*group];
     if (g.dof.empty() || fraction > g.fraction) g = {fraction, dofs[i]};
   }

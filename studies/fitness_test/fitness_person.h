@@ -40,8 +40,9 @@ std::unique_ptr<engine::AvatarSystem> buildEventAvatar(
 /// flexion, shoulder flexion and elbow flexion.
 const std::vector<std::string>& sagittalEventDofs();
 
-/// How hard a posture works a joint group: the largest |tau| over the isometric strength in its
-/// direction (tau_max(q, 0) or -tau_min(q, 0)) among the group's DOFs, and that DOF.
+/// How hard a posture works a joint group: the largest load of its DOFs
+/// (physiology/muscle_pool_load.h: |tau| over the strength in its direction, capped at 1), and
+/// that DOF.
 struct GroupLoad {
   double fraction = 0.0;
   std::string dof;

@@ -195,9 +195,7 @@ class TwoMileRun {
       const int at = std::min(k, candidate(out_.speed_m_s));
       GroupValues capacity{};
       for (int g = 0; g < kNumJointGroups; ++g)
-        capacity[g] =
-            std::clamp(std::floor(out_.residual_capacity[g] / kCapacityDrop + 1e-9) * kCapacityDrop,
-                       kCapacityDrop, 1.0);
+        capacity[g] = quantizedStrengthScale(out_.residual_capacity[g], kCapacityDrop);
       const GaitScenario sc = runningGaitScenario(person_, o_, speedOf(at), capacity);
       if (o_.progress)
         o_.progress("two_mile_run: the " + fixed(speedOf(at), 2) + " m/s gait at the strength " +

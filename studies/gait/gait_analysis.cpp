@@ -140,12 +140,12 @@ GaitMeasures measureGait(const GaitSetup& setup, const engine::Trajectory& strid
                         integrateEquallySpaced(reactions, "foot_l/force_z_N");
 
   // Metabolic and mechanical.
-  const engine::Trajectory metabolic = metabolicRate(setup.problem, stride);
+  const engine::Trajectory metabolic = metabolicRate(*setup.avatar, setup.problem, stride);
   r.metabolic_rate_W_kg =
       integrateEquallySpaced(metabolic, "metabolic/total_W") / T / setup.body_mass_kg;
   r.cost_of_transport_J_kg_m = r.metabolic_rate_W_kg * T / r.stride_length_m;
   r.mechanical_power_W = integrateEquallySpaced(metabolic, "metabolic/mechanical_W") / T;
-  r.pandolf_terrain_factor = sc.terrain == "soft" ? 2.1 : 1.0;
+  r.pandolf_terrain_factor = pandolfTerrainFactor(sc.terrain);
   r.pandolf_rate_W_kg =
       physiology::walkingMetabolicRate_W(setup.body_mass_kg, sc.load_kg, sc.speed_m_s, sc.grade_pct,
                                          r.pandolf_terrain_factor) /

@@ -155,8 +155,8 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
     engine::writeSto(stride, folder.path("solution.sto"), angular, "gait solution",
                      {{"speed_m_s", std::to_string(sc.speed_m_s)}});
     engine::writeSto(reactions, folder.path("grf.sto"), angular, "gait ground reactions");
-    engine::writeSto(metabolicRate(setup->problem, stride), folder.path("metabolic.sto"), angular,
-                     "gait metabolic rate");
+    engine::writeSto(metabolicRate(*setup->avatar, setup->problem, stride),
+                     folder.path("metabolic.sto"), angular, "gait metabolic rate");
     if (!o.quiet) err << "dhsim gait: replaying three strides in the forward simulator\n";
     GaitVerificationOptions replay;
     replay.strides = sc.verification_strides;

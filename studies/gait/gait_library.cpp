@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -131,6 +132,11 @@ engine::Trajectory neighbourGuess(const GaitSetup& setup, const engine::OcpSolut
 }
 
 }  // namespace
+
+double quantizedStrengthScale(double capacity, double step) {
+  const double scale = std::floor(capacity / step + 1e-9) * step;
+  return std::clamp(std::round(scale * 1e9) / 1e9, step, 1.0);
+}
 
 GaitLibrary::GaitLibrary(std::string folder) : folder_(std::move(folder)) {}
 

@@ -20,6 +20,12 @@
 
 namespace dhsim::studies {
 
+/// A strength scale for a gait of the library: a residual capacity (fraction of fresh strength)
+/// rounded down to a multiple of `step`, within [step, 1], and to 1e-9 (0.85, not
+/// 0.8500000000000001), so that the same strengths recur (after rests, on the next march, in the
+/// next run) and their gaits are reused.
+double quantizedStrengthScale(double capacity, double step);
+
 /// A gait from the library.
 struct LibraryGait {
   engine::OcpSolution solution;  ///< as the solve returned it (wall_s: of that solve)

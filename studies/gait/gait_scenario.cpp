@@ -109,6 +109,10 @@ engine::ContactOptions terrainContact(const std::string& name) {
                               joined(gaitTerrainNames()) + " or a mapping of contact parameters)");
 }
 
+double pandolfTerrainFactor(const std::string& terrain) {
+  return terrain == "soft" ? 2.1 : 1.0;
+}
+
 void checkGaitScenario(const GaitScenario& sc, const std::string& field_prefix) {
   const models::FieldRanges& ranges = gaitScenarioRanges();
   auto check = [&](const char* field, double value) {

@@ -57,6 +57,10 @@ const std::vector<std::string>& gaitTerrainNames();
 /// The contact parameters of a named terrain. Throws std::invalid_argument for an unknown name.
 engine::ContactOptions terrainContact(const std::string& name);
 
+/// The Pandolf terrain factor of a gait terrain for the equation-based comparison: hard 1.0
+/// (blacktop), soft 2.1 (loose sand) (Pandolf et al. 1977).
+double pandolfTerrainFactor(const std::string& terrain);
+
 struct GaitScenario {
   std::string source;  ///< the file it was read from
   std::string name = "walk";

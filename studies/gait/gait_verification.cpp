@@ -32,22 +32,10 @@ GaitVerification verifyGait(const GaitSetup& setup, const engine::Trajectory& st
   engine::AvatarSystem avatar(setup.avatar->modelPtr(),
                               replayConversion(*setup.avatar, setup.problem.free_dofs),
                               setup.avatar->options());
-  controllers::PdGains gains{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
-  {
-    SimTK::State posture = avatar.makeState();
-    Eigen::VectorXd inertia = Eigen::VectorXd::Zero(n), q = setup.standing_posture;
-    for (int row = 0; row < stride.numRows(); ++row) {
-      for (size_t i = 0; i < free.size(); ++i) q[free[i]] = stride.value(row, q_col[i]);
-      avatar.setQ(posture, q);
-      inertia = inertia.cwiseMax(avatar.massMatrix(posture).diagonal());
-    }
-    const double w = 2.0 * M_PI * o.feedback_frequency_hz;
-    for (int k : free) {
-      if (avatar.isGlobalDof(k)) continue;
-      gains.kp[k] = inertia[k] * w * w;
-      gains.kd[k] = 2.0 * o.feedback_damping_ratio * inertia[k] * w;
-    }
-  }
+  const controllers::PdGains gains =
+      controllers::motionTrackingGains(avatar, stride, setup.problem.free_dofs,
+                                       setup.standing_posture, o.feedback_frequency_hz,
+                                       o.feedback_damping_ratio);
   avatar.setController(std::make_shared<controllers::TrackingController>(avatar, reference, gains));
 
   Eigen::VectorXd q0 = setup.standing_posture, u0 = Eigen::VectorXd::Zero(n);

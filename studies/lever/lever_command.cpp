@@ -164,7 +164,8 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
     summary["status"] = "solved";
 
     const LeverPathCheck path = checkLeverPath(*setup, sc, solution.trajectory);
-    const engine::Trajectory metabolic = metabolicRate(setup->problem, solution.trajectory);
+    const engine::Trajectory metabolic =
+        metabolicRate(*setup->avatar, setup->problem, solution.trajectory);
     const VerificationReport report =
         verifySolution(*setup->avatar, setup->problem, solution, VerificationOptions{});
 

@@ -127,10 +127,6 @@ const models::FieldRanges& marchScenarioRanges() {
   return ranges;
 }
 
-double pandolfTerrainFactor(const std::string& terrain) {
-  return terrain == "soft" ? 2.1 : 1.0;
-}
-
 void checkMarchScenario(const MarchScenario& sc) {
   auto fail = [&](const std::string& field, const std::string& what) {
     throw ScenarioError(sc.source + ": " + field + (what.rfind("=", 0) == 0 ? " " : ": ") + what);

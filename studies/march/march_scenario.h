@@ -133,10 +133,6 @@ MarchScenario loadMarchScenario(const std::string& path_or_name);
 /// Throws ScenarioError naming `source` and the field.
 void checkMarchScenario(const MarchScenario& sc);
 
-/// The Pandolf terrain factor of a gait terrain for the equation-based comparison: hard 1.0
-/// (blacktop), soft 2.1 (loose sand) (Pandolf et al. 1977).
-double pandolfTerrainFactor(const std::string& terrain);
-
 /// The documented ranges of the scenario's numbers.
 const models::FieldRanges& marchScenarioRanges();
 

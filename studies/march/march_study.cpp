@@ -12,6 +12,7 @@
 #include "engine/optimal_control/ipopt_solver.h"
 #include "models/joint_strength.h"
 #include "physiology/metabolic_equations.h"
+#include "physiology/muscle_pool_load.h"
 #include "physiology/physiology_run.h"
 #include "studies/gait/gait_analysis.h"
 #include "studies/gait/gait_problem.h"
@@ -27,13 +28,6 @@ constexpr double kMinute_s = 60.0;
 constexpr int kMaxSpeedTrials = 4;
 /// Times closer than this are the same, s.
 constexpr double kTimeEps_s = 1e-6;
-
-/// Strength scales are multiples of `step` (the re-solve threshold), rounded down, so that the
-/// same strengths recur (after rests, on the next march) and their gaits are reused.
-double quantizedScale(double capacity, double step) {
-  const double scale = std::floor(capacity / step + 1e-9) * step;
-  return std::clamp(std::round(scale * 1e9) / 1e9, step, 1.0);  // 0.85, not 0.8500000000000001
-}
 
 std::string clock(double t_s) {
   char text[32];
@@ -463,7 +457,7 @@ class March {
           rescale = rescale || std::fabs(capacity(k) - scale_[k]) > sc_.resolve_capacity_drop;
         if (rescale) {
           for (int k = 0; k < kNumJointGroups; ++k)
-            scale_[k] = quantizedScale(capacity(k), sc_.resolve_capacity_drop);
+            scale_[k] = quantizedStrengthScale(capacity(k), sc_.resolve_capacity_drop);
           event("strength_scaled", scalesText());
         }
         if (rescale || gait_ < 0 || !same_segment_) {
@@ -595,12 +589,10 @@ MarchGait analyzeMarchGait(const GaitScenario& sc, const engine::OcpSolution& so
     for (const double sign : {1.0, -1.0}) {
       std::vector<double> load(time.size()), torque(time.size());
       for (size_t r = 0; r < time.size(); ++r) {
-        double tau_min = 0.0, tau_max = 0.0;
         const int row = static_cast<int>(r);
-        fresh->limitsAt(k, m.stride.value(row, q), m.stride.value(row, u), tau_min, tau_max);
         torque[r] = sign * m.stride.value(row, tau);
-        const double strength = sign > 0.0 ? tau_max : -tau_min;
-        load[r] = strength > 0.0 ? std::clamp(torque[r] / strength, 0.0, 1.0) : 1.0;
+        load[r] = physiology::poolLoad(*fresh, k, m.stride.value(row, q), m.stride.value(row, u),
+                                       m.stride.value(row, tau), sign > 0.0 ? 1 : -1);
       }
       double mean = 0.0, active_s = 0.0, peak = 0.0;
       for (size_t r = 0; r < time.size(); ++r) {

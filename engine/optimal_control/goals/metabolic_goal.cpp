@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "models/joint_metabolic_cost.h"
+
 namespace dhsim::engine {
 
 using L = CollocationLayout;
@@ -15,9 +17,12 @@ MetabolicGoal::MetabolicGoal(double weight, const CollocationLayout& layout,
       heat_(std::move(maintenance_heat_W_Nm)),
       basal_rate_W_(basal_rate_W),
       e2_(smooth_abs_epsilon * smooth_abs_epsilon),
-      abs_power_factor_(0.5 * (1.0 / positive_work_efficiency + 1.0 / negative_work_efficiency)),
-      signed_power_factor_(0.5 *
-                           (1.0 / positive_work_efficiency - 1.0 / negative_work_efficiency)) {}
+      abs_power_factor_(
+          models::JointMetabolicCost{positive_work_efficiency, negative_work_efficiency}
+              .absPowerFactor()),
+      signed_power_factor_(
+          models::JointMetabolicCost{positive_work_efficiency, negative_work_efficiency}
+              .signedPowerFactor()) {}
 
 double MetabolicGoal::integrand(const double* x, int p, double, PointKinematics&) const {
   double power = basal_rate_W_;

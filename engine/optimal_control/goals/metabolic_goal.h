@@ -1,5 +1,6 @@
 #pragma once
-// Metabolic energy (the Santos estimate, methods.md): weight x integral of [sum_i (P_i+ / eta+ +
+// Metabolic energy (the Santos estimate, models/joint_metabolic_cost.h): weight x integral of
+// [sum_i (P_i+ / eta+ +
 // P_i- / eta-) + sum_i h_i |tau_i| + basal rate] dt over the actuated free DOFs, J, where
 // P_i = tau_i u_i, P+ = max(P, 0), P- = max(-P, 0), and eta+ and eta- the muscle efficiencies of
 // positive and negative work (both 1: the |tau_i u_i| of methods.md). Written as

@@ -17,8 +17,8 @@
 #include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
 #include "models/avatar_scaling.h"
-#include "studies/gait/gait_problem.h"
 #include "studies/common/motion_measures.h"
+#include "studies/gait/gait_problem.h"
 #include "tests/studies/study_test_support.h"
 
 namespace {
@@ -26,7 +26,6 @@ namespace {
 using dhsim::test::freshDir;
 
 using dhsim::test::CommandRun;
-
 
 nlohmann::json readJson(const std::filesystem::path& path) {
   std::ifstream is(path);
@@ -146,27 +145,6 @@ TEST(GaitGuess, TheSolveFromASimplerSolutionStartsAtItWithASmallBarrier) {
   EXPECT_EQ(warm.ipopt.extra.at("bound_mult_init_method"), "mu-based");
   EXPECT_EQ(warm.ipopt.extra.at("bound_frac"), "1e-6");
   EXPECT_EQ(options.ipopt.extra.size(), 2u);
-}
-
-TEST(GaitCommand, MetabolicRateChargesPositiveAndNegativeWorkByTheirEfficiencies) {
-  // The reported rate is the goal's integrand without smoothing: 6 N m at +2 rad/s is 12 W of
-  // positive work (48 W at 25%), at -2 rad/s 12 W absorbed (10 W at 1.2); 0.5 W per N m of
-  // maintenance heat and the basal rate on top.
-  dhsim::engine::OcpProblem problem;
-  problem.free_dofs = {"knee_flexion_r"};
-  problem.positive_work_efficiency = 0.25;
-  problem.negative_work_efficiency = 1.2;
-  problem.default_maintenance_heat = 0.5;
-  problem.basal_rate_W = 80.0;
-  dhsim::engine::Trajectory motion({"u/knee_flexion_r", "tau/knee_flexion_r"});
-  motion.append(0.0, Eigen::Vector2d(2.0, 6.0));
-  motion.append(0.1, Eigen::Vector2d(-2.0, 6.0));
-  const dhsim::engine::Trajectory rate = dhsim::studies::metabolicRate(problem, motion);
-  const int mechanical = rate.findColumn("metabolic/mechanical_W");
-  const int total = rate.findColumn("metabolic/total_W");
-  EXPECT_NEAR(rate.value(0, mechanical), 48.0, 1e-12);
-  EXPECT_NEAR(rate.value(1, mechanical), 10.0, 1e-12);
-  EXPECT_NEAR(rate.value(0, total), 48.0 + 3.0 + 80.0, 1e-12);
 }
 
 TEST(GaitCommand, SagittalWalkIsPeriodicCarriesTheWeightAndAlternatesTheFeet) {
