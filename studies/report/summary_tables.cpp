@@ -10,8 +10,9 @@
 namespace dhsim::studies {
 namespace {
 
-/// Longer suffixes first, so that "_m_s" is found before "_s".
-const std::array<std::pair<const char*, const char*>, 31> kUnitSuffixes = {{
+/// Every unit suffix dhsim's names end in (docs/results.md, "Names and units"), a compound one
+/// whole: longer suffixes first, so that "_L_min" is found before "_min" and "_m_s" before "_s".
+const std::array<std::pair<const char*, const char*>, 33> kUnitSuffixes = {{
     {"_ml_kg_min", "mL/(kg min)"},
     {"_J_kg_m", "J/(kg m)"},
     {"_steps_min", "steps/min"},
@@ -19,6 +20,7 @@ const std::array<std::pair<const char*, const char*>, 31> kUnitSuffixes = {{
     {"_W_m2", "W/m\u00b2"},
     {"_W_kg", "W/kg"},
     {"_m_s", "m/s"},
+    {"_L_min", "L/min"},
     {"_L_h", "L/h"},
     {"_Nm", "N m"},
     {"_Ns", "N s"},
@@ -42,6 +44,7 @@ const std::array<std::pair<const char*, const char*>, 31> kUnitSuffixes = {{
     {"_m", "m"},
     {"_N", "N"},
     {"_W", "W"},
+    {"_L", "L"},
     {"_J", "J"},
 }};
 

@@ -13,12 +13,12 @@
 #include <sstream>
 
 #include "engine/simulation/trajectory_io.h"
+#include "studies/common/result_folder.h"
+#include "studies/common/time_series_plot.h"
 #include "studies/report/report_html.h"
 #include "studies/report/report_motions.h"
-#include "studies/common/result_folder.h"
 #include "studies/report/result_report.h"
 #include "studies/report/summary_tables.h"
-#include "studies/common/time_series_plot.h"
 #include "tests/studies/study_test_support.h"
 
 namespace {
@@ -31,7 +31,6 @@ using dhsim::studies::findReportMotions;
 using dhsim::studies::numberForReading;
 using dhsim::studies::resultReportHtml;
 using dhsim::studies::unitOfName;
-
 
 void writeText(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());
@@ -95,6 +94,8 @@ TEST(ResultReport, UnitsAreReadOffTheSummaryNames) {
   EXPECT_EQ(unitOfName("metabolic_rate_W"), "W");
   EXPECT_EQ(unitOfName("cost_of_transport_J_kg_m"), "J/(kg m)");
   EXPECT_EQ(unitOfName("vo2max_ml_kg_min"), "mL/(kg min)");
+  EXPECT_EQ(unitOfName("mean_vo2_L_min"), "L/min");  // not "min"
+  EXPECT_EQ(unitOfName("sweat_L"), "L");
   EXPECT_EQ(unitOfName("stance_pct"), "%");
   EXPECT_EQ(unitOfName("peak_vgrf_bw"), "body weights");
   EXPECT_EQ(unitOfName("hip_flexion_r"), "");  // a joint's name ends in _r, no unit
