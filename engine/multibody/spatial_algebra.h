@@ -33,15 +33,6 @@ inline SpatialVector crossForce(const SpatialVector& a, const SpatialVector& f) 
   return out;
 }
 
-/// The matrix of a x (motion cross product).
-inline SpatialMatrix motionCrossMatrix(const SpatialVector& a) {
-  SpatialMatrix m = SpatialMatrix::Zero();
-  m.topLeftCorner<3, 3>() = crossMatrix(a.head<3>());
-  m.bottomRightCorner<3, 3>() = m.topLeftCorner<3, 3>();
-  m.bottomLeftCorner<3, 3>() = crossMatrix(a.tail<3>());
-  return m;
-}
-
 /// The velocity of the ground point x (m) under motion a: w x x + v_O.
 inline Eigen::Vector3d pointVelocity(const SpatialVector& a, const Eigen::Vector3d& x) {
   return a.head<3>().cross(x) + a.tail<3>();

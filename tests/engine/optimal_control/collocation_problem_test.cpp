@@ -426,6 +426,31 @@ TEST(CollocationProblem, EachGoalHasItsValueAndGradient) {
                         1e-5);
 }
 
+/// Effort as the fraction of the strength at hand (normalize_effort_by_capacity, the goal of
+/// motions at the limit of strength): its gradient through the problem against differences, and
+/// the problems it refuses (no strength-limited actuators; the exact Hessian, which it lacks).
+TEST(CollocationProblem, CapacityEffortTakesTheStrengthAtHandFromTheAvatar) {
+  AvatarSystemOptions with_actuators;
+  with_actuators.actuators = true;
+  const AvatarSystem avatar(test::builtinAvatar(false), Conversion::Merged, with_actuators);
+  OcpProblem p;
+  p.free_dofs = {"shoulder_flexion_r", "elbow_flexion_r", "knee_flexion_r"};
+  p.intervals = 2;
+  p.duration_s = 0.5;
+  p.effort_weight = 1.0;
+  p.normalize_effort_by_capacity = true;
+  p.strength_limits = true;
+  for (const double exponent : {2.0, 4.0}) {
+    p.capacity_effort_exponent = exponent;
+    auto nlp = makeCollocationNlp(avatar, p, exactDerivatives());
+    expectGradientMatches(*nlp, randomVariables(*nlp, 3), "capacity effort", 1e-5);
+  }
+  EXPECT_THROW(makeCollocationNlp(avatar, p, exactHessian()), std::invalid_argument);
+  const AvatarSystem& unactuated = test::builtinSystem(false, Conversion::Merged);
+  p.strength_limits = false;
+  EXPECT_THROW(makeCollocationNlp(unactuated, p, exactDerivatives()), std::invalid_argument);
+}
+
 /// Every goal, exact and tolerance targets, a point bound and strength limits on the avatar's
 /// spine and right arm: the Hessian against differences of the gradient and the Jacobian.
 TEST(CollocationProblem, HessianMatchesDifferencesOfTheLagrangianGradient) {
