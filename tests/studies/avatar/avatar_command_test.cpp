@@ -12,20 +12,17 @@
 
 namespace {
 
+using dhsim::test::CommandRun;
 using dhsim::test::freshDir;
 
-using dhsim::test::CommandRun;
-
-CommandRun dhsim(const std::string& args) {
-  return dhsim::test::runDhsim(args);
-}
+using dhsim::test::runDhsim;
 
 
 TEST(AvatarCommand, HelpDescribesEveryFlag) {
-  const CommandRun top = dhsim("--help");
+  const CommandRun top = runDhsim("--help");
   EXPECT_EQ(top.exit_code, 0);
   EXPECT_NE(top.output.find("avatar"), std::string::npos);
-  const CommandRun help = dhsim("avatar --help");
+  const CommandRun help = runDhsim("avatar --help");
   EXPECT_EQ(help.exit_code, 0);
   for (const char* flag :
        {"--sex", "--percentile", "--stature", "--mass", "--model", "--hands", "--out", "--json"}) {
@@ -34,7 +31,7 @@ TEST(AvatarCommand, HelpDescribesEveryFlag) {
 }
 
 TEST(AvatarCommand, JsonSummaryOfTheDefaultAvatar) {
-  const CommandRun run = dhsim("avatar --json");
+  const CommandRun run = runDhsim("avatar --json");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json j = nlohmann::json::parse(run.output);
   EXPECT_EQ(j["dof"], 55);
@@ -46,19 +43,19 @@ TEST(AvatarCommand, JsonSummaryOfTheDefaultAvatar) {
   EXPECT_EQ(j["branches"]["spine"], 12);
   EXPECT_EQ(j["branches"]["neck"], 5);
   EXPECT_LT(j["bodies"].get<int>(), 55);  // merged mobilizers
-  EXPECT_EQ(dhsim("avatar --hands --json --percentile 95 --sex female").exit_code, 0);
-  const nlohmann::json h = nlohmann::json::parse(dhsim("avatar --hands --json").output);
+  EXPECT_EQ(runDhsim("avatar --hands --json --percentile 95 --sex female").exit_code, 0);
+  const nlohmann::json h = nlohmann::json::parse(runDhsim("avatar --hands --json").output);
   EXPECT_EQ(h["dof"], 105);
 }
 
 TEST(AvatarCommand, OutWritesModelGlbAndSummaryThatReload) {
   const auto dir = freshDir("out", false);
-  const CommandRun run = dhsim("avatar --percentile 5 --out " + dir.string());
+  const CommandRun run = runDhsim("avatar --percentile 5 --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* f : {"avatar.yaml", "avatar.glb", "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   }
-  const CommandRun again = dhsim("avatar --json --model " + (dir / "avatar.yaml").string());
+  const CommandRun again = runDhsim("avatar --json --model " + (dir / "avatar.yaml").string());
   ASSERT_EQ(again.exit_code, 0) << again.output;
   const nlohmann::json a = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   const nlohmann::json b = nlohmann::json::parse(again.output);
@@ -89,12 +86,12 @@ TEST(AvatarCommand, BadInputGetsAClearMessageAndNoResults) {
   };
   for (const Case& c : cases) {
     const auto dir = freshDir("bad", false);
-    const CommandRun run = dhsim(c.args + " --out " + dir.string());
+    const CommandRun run = runDhsim(c.args + " --out " + dir.string());
     EXPECT_NE(run.exit_code, 0) << c.args;
     EXPECT_NE(run.output.find(c.expect), std::string::npos) << c.args << "\n" << run.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "summary.json")) << c.args;
   }
-  EXPECT_NE(dhsim("avatar --no-such-flag").exit_code, 0);
+  EXPECT_NE(runDhsim("avatar --no-such-flag").exit_code, 0);
 }
 
 }  // namespace

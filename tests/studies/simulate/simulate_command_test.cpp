@@ -12,17 +12,14 @@
 
 namespace {
 
+using dhsim::test::CommandRun;
 using dhsim::test::freshDir;
 
-using dhsim::test::CommandRun;
-
-CommandRun dhsim(const std::string& args) {
-  return dhsim::test::runDhsim(args);
-}
+using dhsim::test::runDhsim;
 
 TEST(SimulateCommand, BuiltInStandWritesItsResults) {
   const auto dir = freshDir("stand", false);
-  const CommandRun run = dhsim("simulate --scenario stand --quiet --out " + dir.string());
+  const CommandRun run = runDhsim("simulate --scenario stand --quiet --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* f : {"states.sto", "forces.sto", "motion.glb", "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
@@ -53,8 +50,8 @@ std::string fileBytes(const std::filesystem::path& file) {
 /// The same scenario twice gives byte-identical summary.json and .sto files.
 TEST(SimulateCommand, TheSameInputGivesByteIdenticalResults) {
   const auto a = freshDir("same_a", false), b = freshDir("same_b", false);
-  ASSERT_EQ(dhsim("simulate --scenario drop --quiet --out " + a.string()).exit_code, 0);
-  ASSERT_EQ(dhsim("simulate --scenario drop --quiet --out " + b.string()).exit_code, 0);
+  ASSERT_EQ(runDhsim("simulate --scenario drop --quiet --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(runDhsim("simulate --scenario drop --quiet --out " + b.string()).exit_code, 0);
   for (const char* f : {"summary.json", "states.sto", "forces.sto"}) {
     const std::string first = fileBytes(a / f);
     EXPECT_FALSE(first.empty()) << f;
@@ -64,7 +61,7 @@ TEST(SimulateCommand, TheSameInputGivesByteIdenticalResults) {
 
 TEST(SimulateCommand, BuiltInDropFallsOntoKneesHandsAndElbows) {
   const auto dir = freshDir("drop", false);
-  const CommandRun run = dhsim("simulate --scenario drop --quiet --out " + dir.string());
+  const CommandRun run = runDhsim("simulate --scenario drop --quiet --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
   const std::string reason = j["end_reason"];
@@ -102,13 +99,13 @@ TEST(SimulateCommand, BadScenarioNamesTheFieldAndWritesNothing) {
     std::ofstream(file) << c.yaml;
     const auto dir = freshDir("bad_scenario", false);
     const CommandRun run =
-        dhsim("simulate --quiet --scenario " + file.string() + " --out " + dir.string());
+        runDhsim("simulate --quiet --scenario " + file.string() + " --out " + dir.string());
     EXPECT_EQ(run.exit_code, 2) << c.yaml << run.output;
     EXPECT_NE(run.output.find(c.expect), std::string::npos) << c.yaml << "\n" << run.output;
     EXPECT_NE(run.output.find(file.string()), std::string::npos) << run.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "summary.json")) << c.yaml;
   }
-  EXPECT_NE(dhsim("simulate --scenario /nonexistent.yaml --out /tmp/x").exit_code, 0);
+  EXPECT_NE(runDhsim("simulate --scenario /nonexistent.yaml --out /tmp/x").exit_code, 0);
 }
 
 }  // namespace
@@ -130,7 +127,7 @@ TEST(SimulateCommand, TimedPushTopplesTheStander) {
       << base << "loads: [{point: hip_point, time: [0.5, 0.2], force: [[1,0,0], [0,0,0]]}]\n";
   auto run = [&](const std::string& scenario) {
     const auto out = freshDir(scenario, false);
-    const CommandRun r = dhsim("simulate --quiet --scenario " +
+    const CommandRun r = runDhsim("simulate --quiet --scenario " +
                                (dir / (scenario + ".yaml")).string() + " --out " + out.string());
     return std::make_pair(r, out);
   };

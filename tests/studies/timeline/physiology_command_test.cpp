@@ -20,13 +20,10 @@
 
 namespace {
 
+using dhsim::test::CommandRun;
 using dhsim::test::freshDir;
 
-using dhsim::test::CommandRun;
-
-CommandRun dhsim(const std::string& args, const std::string& redirect = "2>&1") {
-  return dhsim::test::runDhsim(args, redirect);
-}
+using dhsim::test::runDhsim;
 
 
 bool startsWithPngSignature(const std::filesystem::path& file) {
@@ -63,11 +60,11 @@ TEST(TimeSeriesPlot, WritesAPngAndRejectsBadInput) {
 }
 
 TEST(EnduranceCommand, HelpDescribesEveryFlag) {
-  const CommandRun endurance = dhsim("endurance --help");
+  const CommandRun endurance = runDhsim("endurance --help");
   EXPECT_EQ(endurance.exit_code, 0);
   for (const char* flag : {"--joint", "--load", "--rest", "--json"})
     EXPECT_NE(endurance.output.find(flag), std::string::npos) << flag;
-  const CommandRun physiology = dhsim("physiology --help");
+  const CommandRun physiology = runDhsim("physiology --help");
   EXPECT_EQ(physiology.exit_code, 0);
   for (const char* flag : {"--scenario", "--out", "--quiet", "hot-march"})
     EXPECT_NE(physiology.output.find(flag), std::string::npos) << flag;
@@ -80,7 +77,7 @@ TEST(EnduranceCommand, ShoulderMatchesTheClosedForm) {
   for (int i = 0; i < 3; ++i) {
     char args[64];
     std::snprintf(args, sizeof args, "endurance --joint shoulder --load %g --json", loads[i]);
-    const CommandRun run = dhsim(args, "2>/dev/null");
+    const CommandRun run = runDhsim(args, "2>/dev/null");
     ASSERT_EQ(run.exit_code, 0) << run.output;
     const nlohmann::json j = nlohmann::json::parse(run.output);
     EXPECT_EQ(j["joint"], "shoulder");
@@ -94,9 +91,9 @@ TEST(EnduranceCommand, ShoulderMatchesTheClosedForm) {
 }
 
 TEST(EnduranceCommand, RestBetweenHoldsLengthensEndurance) {
-  const CommandRun sustained = dhsim("endurance --joint elbow --load 0.5 --json", "2>/dev/null");
+  const CommandRun sustained = runDhsim("endurance --joint elbow --load 0.5 --json", "2>/dev/null");
   const CommandRun intermittent =
-      dhsim("endurance --joint elbow --load 0.5 --rest 10,5 --json", "2>/dev/null");
+      runDhsim("endurance --joint elbow --load 0.5 --rest 10,5 --json", "2>/dev/null");
   ASSERT_EQ(sustained.exit_code, 0) << sustained.output;
   ASSERT_EQ(intermittent.exit_code, 0) << intermittent.output;
   const nlohmann::json s = nlohmann::json::parse(sustained.output);
@@ -105,13 +102,13 @@ TEST(EnduranceCommand, RestBetweenHoldsLengthensEndurance) {
   EXPECT_DOUBLE_EQ(i["rest_s"].get<double>(), 5.0);
   EXPECT_GT(i["endurance_s"].get<double>(), 1.5 * s["endurance_s"].get<double>());
 
-  const CommandRun text = dhsim("endurance --joint shoulder --load 0.5");
+  const CommandRun text = runDhsim("endurance --joint shoulder --load 0.5");
   EXPECT_EQ(text.exit_code, 0);
   EXPECT_NE(text.output.find("endurance 5"), std::string::npos) << text.output;
 }
 
 TEST(EnduranceCommand, SustainableLoadHasNoEndurance) {
-  const CommandRun run = dhsim("endurance --joint shoulder --load 0.05 --json", "2>/dev/null");
+  const CommandRun run = runDhsim("endurance --joint shoulder --load 0.05 --json", "2>/dev/null");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json j = nlohmann::json::parse(run.output);
   EXPECT_TRUE(j["endurance_s"].is_null());
@@ -137,7 +134,7 @@ TEST(EnduranceCommand, BadInputExitsTwoWithAMessage) {
       {"endurance --load 0.5", "--joint"},
   };
   for (const Case& c : cases) {
-    const CommandRun run = dhsim(c.args);
+    const CommandRun run = runDhsim(c.args);
     EXPECT_EQ(run.exit_code, 2) << c.args << "\n" << run.output;
     EXPECT_NE(run.output.find(c.message), std::string::npos) << c.args << "\n" << run.output;
   }
@@ -162,7 +159,7 @@ TEST(PhysiologyCommand, WritesTimelinePlotsAndSummary) {
   writeShortScenario(dir / "walk.yaml");
   const auto out = dir / "out";
   const CommandRun run =
-      dhsim("physiology --scenario " + (dir / "walk.yaml").string() + " --out " + out.string());
+      runDhsim("physiology --scenario " + (dir / "walk.yaml").string() + " --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("simulated 1.00 h"), std::string::npos) << run.output;
 
@@ -211,12 +208,12 @@ TEST(PhysiologyCommand, WritesTimelinePlotsAndSummary) {
 TEST(PhysiologyCommand, AnIntegratorFailureIsASealedFailure) {
   const auto dir = freshDir("cvode_failure");
   writeShortScenario(dir / "walk.yaml");
-  ASSERT_EQ(dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
+  ASSERT_EQ(runDhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
                   (dir / "out").string())
                 .exit_code,
             0);
   std::ofstream(dir / "walk.yaml", std::ios::app) << "solver: {max_steps: 2}\n";
-  const CommandRun run = dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() +
+  const CommandRun run = runDhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() +
                                " --out " + (dir / "out").string());
   EXPECT_EQ(run.exit_code, 1) << run.output;
   const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir / "out" / "summary.json"));
@@ -233,7 +230,7 @@ TEST(PhysiologyCommand, BeyondTheModelsRangeTheRunEndsWithItsReasonAndNoResults)
   std::ofstream(dir / "hot.yaml")
       << "duration_s: 36000\nenvironment: {air_temp_C: 60}\n"
          "demand: [{time_s: 0, kind: metabolic_rate, metabolic_rate_W: 4999}]\n";
-  const CommandRun run = dhsim("physiology --quiet --scenario " + (dir / "hot.yaml").string() +
+  const CommandRun run = runDhsim("physiology --quiet --scenario " + (dir / "hot.yaml").string() +
                                " --out " + (dir / "out").string());
   EXPECT_EQ(run.exit_code, 1) << run.output;
   EXPECT_NE(run.output.find("core_temperature_above_model_range"), std::string::npos) << run.output;
@@ -256,7 +253,7 @@ TEST(PhysiologyCommand, TheSameInputGivesByteIdenticalResults) {
     return os.str();
   };
   for (const char* out : {"a", "b"}) {
-    ASSERT_EQ(dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
+    ASSERT_EQ(runDhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
                     (dir / out).string())
                   .exit_code,
               0);
@@ -270,7 +267,7 @@ TEST(PhysiologyCommand, TheSameInputGivesByteIdenticalResults) {
 TEST(PhysiologyCommand, BuiltInHotMarch) {
   const auto out = freshDir("hot-march");
   const CommandRun run =
-      dhsim("physiology --quiet --scenario hot-march --out " + out.string(), "2>/dev/null");
+      runDhsim("physiology --quiet --scenario hot-march --out " + out.string(), "2>/dev/null");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("hot-march"), std::string::npos);
   const nlohmann::json s = nlohmann::json::parse(std::ifstream(out / "summary.json"));
@@ -312,7 +309,7 @@ TEST(PhysiologyCommand, MalformedScenarioExitsTwoNamingTheFieldAndWritesNothing)
     std::ofstream(dir / "bad.yaml") << c.yaml;
     const auto out = dir / "out";
     const CommandRun run =
-        dhsim("physiology --scenario " + (dir / "bad.yaml").string() + " --out " + out.string());
+        runDhsim("physiology --scenario " + (dir / "bad.yaml").string() + " --out " + out.string());
     EXPECT_EQ(run.exit_code, 2) << c.yaml << run.output;
     EXPECT_NE(run.output.find(c.field), std::string::npos) << c.yaml << run.output;
     EXPECT_FALSE(std::filesystem::exists(out / "summary.json")) << c.yaml;
@@ -323,7 +320,7 @@ TEST(PhysiologyCommand, MalformedScenarioExitsTwoNamingTheFieldAndWritesNothing)
   writeShortScenario(dir / "walk.yaml");
   std::filesystem::create_directories(dir / "out");
   std::ofstream(dir / "out" / "notes.txt") << "mine\n";
-  const CommandRun blocked = dhsim("physiology --scenario " + (dir / "walk.yaml").string() +
+  const CommandRun blocked = runDhsim("physiology --scenario " + (dir / "walk.yaml").string() +
                                    " --out " + (dir / "out").string());
   EXPECT_EQ(blocked.exit_code, 2) << blocked.output;
   EXPECT_NE(blocked.output.find((dir / "out").string() + ": holds files but no summary.json"),
@@ -334,19 +331,19 @@ TEST(PhysiologyCommand, MalformedScenarioExitsTwoNamingTheFieldAndWritesNothing)
 
   // A rerun into an earlier result replaces it whole: nothing of the earlier run stays beside it.
   std::filesystem::remove_all(dir / "out");
-  ASSERT_EQ(dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
+  ASSERT_EQ(runDhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
                   (dir / "out").string())
                 .exit_code,
             0);
   std::ofstream(dir / "out" / "stale.png") << "from an earlier version\n";
-  ASSERT_EQ(dhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
+  ASSERT_EQ(runDhsim("physiology --quiet --scenario " + (dir / "walk.yaml").string() + " --out " +
                   (dir / "out").string())
                 .exit_code,
             0);
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "stale.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "summary.json"));
 
-  const CommandRun missing = dhsim("physiology --scenario /nonexistent/x.yaml --out /tmp/x");
+  const CommandRun missing = runDhsim("physiology --scenario /nonexistent/x.yaml --out /tmp/x");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find("/nonexistent/x.yaml"), std::string::npos) << missing.output;
 }
@@ -373,7 +370,7 @@ duration_s: 2
 )";
   const auto out = dir / "out";
   const CommandRun run =
-      dhsim("physiology --scenario " + (dir / "lever.yaml").string() + " --out " + out.string());
+      runDhsim("physiology --scenario " + (dir / "lever.yaml").string() + " --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
 
   // Mifflin-St Jeor basal rate: 10 m + 6.25 h_cm - 5 age + 5 kcal/day.
@@ -403,12 +400,12 @@ duration_s: 2
   odd.append(1.0, Eigen::Vector3d(1.0, 1.0, 5.0));
   dhsim::engine::writeSto(odd, (dir / "odd.sto").string(), {});
   std::ofstream(dir / "odd.yaml") << "motion: {file: odd.sto}\nduration_s: 1\n";
-  const CommandRun bad = dhsim("physiology --scenario " + (dir / "odd.yaml").string() + " --out " +
+  const CommandRun bad = runDhsim("physiology --scenario " + (dir / "odd.yaml").string() + " --out " +
                                out.string() + "_odd");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("motion.dofs.gizmo.group"), std::string::npos) << bad.output;
   std::ofstream(dir / "missing.yaml") << "motion: {file: nothing.sto}\nduration_s: 1\n";
-  const CommandRun missing = dhsim("physiology --scenario " + (dir / "missing.yaml").string() +
+  const CommandRun missing = runDhsim("physiology --scenario " + (dir / "missing.yaml").string() +
                                    " --out " + out.string() + "_missing");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find("nothing.sto"), std::string::npos) << missing.output;
@@ -430,7 +427,7 @@ duration_s: 2
 )";
   const auto out = dir / "out";
   const CommandRun run =
-      dhsim("physiology --scenario " + (dir / "hold.yaml").string() + " --out " + out.string());
+      runDhsim("physiology --scenario " + (dir / "hold.yaml").string() + " --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   // The capacity the forward simulator allows this woman's knee there (Anderson et al. 2007
   // knee flexion, women's peak), from the strength model directly.
@@ -455,14 +452,14 @@ duration_s: 2
   dhsim::engine::writeSto(odd, (dir / "odd.sto").string(), {});
   std::ofstream(dir / "odd.yaml")
       << "motion: {file: odd.sto, dofs: {gizmo: {group: hand}}}\nduration_s: 1\n";
-  const CommandRun bad = dhsim("physiology --scenario " + (dir / "odd.yaml").string() + " --out " +
+  const CommandRun bad = runDhsim("physiology --scenario " + (dir / "odd.yaml").string() + " --out " +
                                out.string() + "_odd");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("motion.dofs.gizmo.max_torque_Nm"), std::string::npos) << bad.output;
   std::ofstream(dir / "odd_ok.yaml")
       << "motion: {file: odd.sto, dofs: {gizmo: {group: hand, max_torque_Nm: 10}}}\n"
          "duration_s: 1\n";
-  const CommandRun ok = dhsim("physiology --scenario " + (dir / "odd_ok.yaml").string() +
+  const CommandRun ok = runDhsim("physiology --scenario " + (dir / "odd_ok.yaml").string() +
                               " --out " + out.string() + "_odd_ok");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
@@ -472,7 +469,7 @@ TEST(PhysiologyCommand, HotMarchReportsProgressOnStderrOnly) {
   const auto out = dir / "out";
   const auto stdout_file = dir / "stdout.txt";
   // Captures stderr; stdout goes to a file.
-  const CommandRun run = dhsim("physiology --scenario hot-march --out " + out.string(),
+  const CommandRun run = runDhsim("physiology --scenario hot-march --out " + out.string(),
                                "2>&1 >" + stdout_file.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   std::istringstream err(run.output);
