@@ -78,6 +78,205 @@ physiology::Person readPerson(const ScenarioReader& r, const YAML::Node& node,
   return person;
 }
 
+/// The `load` section: the carried mass (kg) and where it is worn.
+void readLoad(const ScenarioReader& r, const YAML::Node& node, MarchScenario& sc) {
+  const ScenarioFields load(r, node, "load", {"mass", "placement"});
+  load.nonNegative("mass", sc.load_kg);
+  load.text("placement", sc.load_placement);
+}
+
+/// One segment of `route` (its field name `field`), walked at `default_pace` unless it gives its
+/// own.
+MarchSegment readSegment(const ScenarioReader& r, const YAML::Node& node, const std::string& field,
+                         const MarchPace& default_pace) {
+  const ScenarioFields s(r, node, field,
+                         {"distance_km", "duration_min", "grade_pct", "terrain", "pace"});
+  MarchSegment seg;
+  seg.pace = default_pace;
+  if (YAML::Node n = s.get("distance_km"))
+    seg.distance_m = 1000.0 * r.number(n, s.field("distance_km"), false, "route[].distance_km");
+  if (YAML::Node n = s.get("duration_min"))
+    seg.duration_s = 60.0 * r.number(n, s.field("duration_min"), false, "route[].duration_min");
+  if (YAML::Node n = s.get("grade_pct"))
+    seg.grade_pct = r.number(n, s.field("grade_pct"), false, "route[].grade_pct");
+  s.text("terrain", seg.terrain);
+  if (YAML::Node n = s.get("pace")) seg.pace = readPace(r, n, s.field("pace"));
+  return seg;
+}
+
+/// The `route` segments in walking order, with the top-level `pace` as the default pace.
+std::vector<MarchSegment> readRoute(const ScenarioReader& r, const YAML::Node& root) {
+  MarchPace default_pace;
+  if (YAML::Node p = root["pace"]) default_pace = readPace(r, p, "pace");
+  const YAML::Node route = r.child(root, "", "route", true);
+  if (!route.IsSequence()) r.fail("route", "expected a list of segments");
+  if (route.size() > kMaxSegments)
+    r.fail("route", "has " + std::to_string(route.size()) + " segments, more than " +
+                        std::to_string(kMaxSegments));
+  std::vector<MarchSegment> segments;
+  for (size_t i = 0; i < route.size(); ++i)
+    segments.push_back(readSegment(r, route[i], ScenarioReader::index("route", i), default_pace));
+  return segments;
+}
+
+/// The `rests` section: a rest after every so much walking (a mapping), or rests at march times
+/// (a list).
+void readRests(const ScenarioReader& r, YAML::Node rests, MarchScenario& sc) {
+  if (rests.IsMap()) {
+    const ScenarioFields f(r, rests, "rests", {"every_min", "duration_min", "load_off"});
+    PeriodicRests p;
+    p.every_walking_s = 60.0 * r.number(f.get("every_min", true), "rests.every_min");
+    p.duration_s = 60.0 * r.number(f.get("duration_min", true), "rests.duration_min");
+    f.flag("load_off", p.load_off);
+    sc.periodic_rests = p;
+  } else if (rests.IsSequence()) {
+    if (rests.size() > kMaxRests)
+      r.fail("rests", "has " + std::to_string(rests.size()) + " rests, more than " +
+                          std::to_string(kMaxRests));
+    for (size_t i = 0; i < rests.size(); ++i) {
+      const std::string field = ScenarioReader::index("rests", i);
+      const ScenarioFields f(r, rests[i], field, {"at_min", "duration_min", "load_off"});
+      MarchRest rest;
+      rest.at_s =
+          60.0 * r.number(f.get("at_min", true), f.field("at_min"), false, "rests[].at_min");
+      rest.duration_s = 60.0 * r.number(f.get("duration_min", true), f.field("duration_min"), false,
+                                        "rests[].duration_min");
+      f.flag("load_off", rest.load_off);
+      sc.rests.push_back(rest);
+    }
+  } else {
+    r.fail("rests", "expected {every_min, duration_min, load_off} or a list of rests");
+  }
+}
+
+/// `drinking.at`: drinks at march times, appended to `drinks`.
+void readDrinkList(const ScenarioReader& r, YAML::Node at, std::vector<physiology::Drink>& drinks) {
+  if (!at.IsSequence()) r.fail("drinking.at", "expected a list of {at_min, volume_L}");
+  if (at.size() > kMaxDrinks)
+    r.fail("drinking.at",
+           "has " + std::to_string(at.size()) + " drinks, more than " + std::to_string(kMaxDrinks));
+  for (size_t i = 0; i < at.size(); ++i) {
+    const std::string field = ScenarioReader::index("drinking.at", i);
+    const ScenarioFields d(r, at[i], field, {"at_min", "volume_L"});
+    drinks.push_back(
+        {60.0 * r.number(d.get("at_min", true), d.field("at_min"), false, "drinking.at[].at_min"),
+         r.number(d.get("volume_L", true), d.field("volume_L"), false, "drinking.at[].volume_L")});
+  }
+}
+
+/// `drinking.replace_losses`: drinks that replace the water lost beyond a tolerated deficit.
+physiology::AdLibitumDrinking readReplaceLosses(const ScenarioReader& r, YAML::Node rule) {
+  const ScenarioFields d(r, rule, "drinking.replace_losses",
+                         {"every_min", "tolerated_deficit_L", "max_volume_L"});
+  physiology::AdLibitumDrinking a;
+  if (YAML::Node n = d.get("every_min"))
+    a.interval_s = 60.0 * r.number(n, "drinking.replace_losses.every_min");
+  d.number("tolerated_deficit_L", a.tolerated_deficit_L);
+  d.number("max_volume_L", a.max_volume_L);
+  return a;
+}
+
+/// The `drinking` section: drinks at a fixed interval (up to the longest march allowed) or at
+/// march times, and the rule that replaces losses.
+void readDrinking(const ScenarioReader& r, YAML::Node drinking, MarchScenario& sc) {
+  const ScenarioFields f(r, drinking, "drinking",
+                         {"every_min", "volume_L", "at", "replace_losses"});
+  if (YAML::Node every = f.get("every_min")) {
+    const double every_s = 60.0 * r.number(every, "drinking.every_min");
+    const double volume_L = r.number(f.get("volume_L", true), "drinking.volume_L");
+    if (volume_L > 0.0) {
+      for (double t = every_s; t <= kMaxRouteDuration_s && sc.drinks.size() < kMaxDrinks;
+           t += every_s)
+        sc.drinks.push_back({t, volume_L});
+    }
+  } else if (f.get("volume_L")) {
+    r.fail("drinking.volume_L", "goes with every_min");
+  }
+  if (YAML::Node at = f.get("at")) {
+    if (f.get("every_min")) r.fail("drinking.at", "give either every_min or at, not both");
+    readDrinkList(r, at, sc.drinks);
+  }
+  if (YAML::Node rule = f.get("replace_losses")) sc.replace_losses = readReplaceLosses(r, rule);
+}
+
+/// The `environment` section, on `base` for the fields it does not give; its grade, terrain and
+/// load are the march's own.
+physiology::Environment readEnvironment(const ScenarioReader& r, YAML::Node env,
+                                        const std::string& path,
+                                        const physiology::Environment& base) {
+  for (const char* key : {"grade_pct", "terrain_factor", "carried_load_kg"}) {
+    if (env.IsMap() && env[key])
+      r.fail(std::string("environment.") + key,
+             "is set by the march itself (the route's grade and terrain, the load)");
+  }
+  return physiology::parseEnvironment(env, path, "environment", base);
+}
+
+/// `environment_changes`: each at a march time, the fields a change does not give those of the
+/// environment before it (`start` before the first).
+std::vector<physiology::EnvironmentChange> readEnvironmentChanges(
+    const ScenarioReader& r, YAML::Node changes, const std::string& path,
+    const physiology::Environment& start) {
+  if (!changes.IsSequence()) r.fail("environment_changes", "expected a list");
+  std::vector<physiology::EnvironmentChange> out;
+  physiology::Environment previous = start;
+  for (size_t i = 0; i < changes.size(); ++i) {
+    const std::string f = ScenarioReader::index("environment_changes", i);
+    const ScenarioFields c(r, changes[i], f, {"at_min", "environment"});
+    physiology::EnvironmentChange change;
+    change.time_s = 60.0 * r.number(c.get("at_min", true), c.field("at_min"), false,
+                                    "environment_changes[].at_min");
+    change.environment = physiology::parseEnvironment(c.get("environment", true), path,
+                                                      c.field("environment"), previous);
+    previous = change.environment;
+    out.push_back(change);
+  }
+  return out;
+}
+
+/// The `limits` section: the core temperature, dehydration, heart rate and slowest speed that end
+/// the march.
+void readLimits(const ScenarioReader& r, const YAML::Node& node, MarchLimits& limits) {
+  const ScenarioFields f(r, node, "limits",
+                         {"core_temp_C", "body_mass_loss_pct", "heart_rate_margin_bpm",
+                          "heart_rate_hold_min", "min_speed_m_s"});
+  f.number("core_temp_C", limits.core_temp_C);
+  f.number("body_mass_loss_pct", limits.body_mass_loss_pct);
+  f.number("heart_rate_margin_bpm", limits.heart_rate_margin_bpm);
+  if (YAML::Node n = f.get("heart_rate_hold_min"))
+    limits.heart_rate_hold_s = 60.0 * r.number(n, "limits.heart_rate_hold_min");
+  f.number("min_speed_m_s", limits.min_speed_m_s);
+}
+
+/// The `gait` section: the gait predictor, the sagittal model by default (seconds per solve; the
+/// full model, with the built-in walk's guess, held DOFs and intervals, takes minutes, README
+/// "Walking"), and when and at which speeds the march solves gaits.
+void readGait(const ScenarioReader& r, const YAML::Node& node, MarchScenario& sc) {
+  sc.gait.model = "sagittal";
+  sc.gait.guess = "compass";
+  sc.gait.intervals = 15;
+  sc.gait.verification_strides = 1;
+  sc.gait.solver.threads = 1;  // the sagittal problem is too small to share
+  const ScenarioFields gait(
+      r, node, "gait",
+      {"model", "intervals", "resolve_capacity_drop", "speed_step_m_s", "max_iterations"});
+  gait.text("model", sc.gait.model);
+  if (sc.gait.model != "sagittal" && sc.gait.model != "full")
+    r.fail("gait.model", "= '" + sc.gait.model + "': expected sagittal or full");
+  if (sc.gait.model == "full") {
+    const GaitScenario walk = loadGaitScenario("walk");
+    sc.gait.guess = walk.guess;
+    sc.gait.held_dofs = walk.held_dofs;
+    sc.gait.intervals = walk.intervals;
+  }
+  if (YAML::Node n = gait.get("intervals")) sc.gait.intervals = r.integer(n, "gait.intervals");
+  sc.gait.solver.max_iterations = 3000;
+  if (YAML::Node n = gait.get("max_iterations"))
+    sc.gait.solver.max_iterations = r.integer(n, "gait.max_iterations");
+  gait.number("resolve_capacity_drop", sc.resolve_capacity_drop);
+  gait.number("speed_step_m_s", sc.speed_step_m_s);
+}
+
 }  // namespace
 
 const models::FieldRanges& marchScenarioRanges() {
@@ -190,163 +389,16 @@ MarchScenario loadMarchScenario(const std::string& path_or_name) {
     sc.person = readPerson(r, mapOrEmpty(root, "person"), path);
     if (YAML::Node n = mapOrEmpty(root, "person")["strength_scale"])
       sc.strength_scale = r.number(n, "person.strength_scale");
-
-    const ScenarioFields load(r, mapOrEmpty(root, "load"), "load", {"mass", "placement"});
-    load.nonNegative("mass", sc.load_kg);
-    load.text("placement", sc.load_placement);
-
-    MarchPace default_pace;
-    if (YAML::Node p = root["pace"]) default_pace = readPace(r, p, "pace");
-    const YAML::Node route = r.child(root, "", "route", true);
-    if (!route.IsSequence()) r.fail("route", "expected a list of segments");
-    if (route.size() > kMaxSegments)
-      r.fail("route", "has " + std::to_string(route.size()) + " segments, more than " +
-                          std::to_string(kMaxSegments));
-    for (size_t i = 0; i < route.size(); ++i) {
-      const std::string f = ScenarioReader::index("route", i);
-      const ScenarioFields s(r, route[i], f,
-                             {"distance_km", "duration_min", "grade_pct", "terrain", "pace"});
-      MarchSegment seg;
-      seg.pace = default_pace;
-      if (YAML::Node n = s.get("distance_km"))
-        seg.distance_m = 1000.0 * r.number(n, s.field("distance_km"), false, "route[].distance_km");
-      if (YAML::Node n = s.get("duration_min"))
-        seg.duration_s = 60.0 * r.number(n, s.field("duration_min"), false, "route[].duration_min");
-      if (YAML::Node n = s.get("grade_pct"))
-        seg.grade_pct = r.number(n, s.field("grade_pct"), false, "route[].grade_pct");
-      s.text("terrain", seg.terrain);
-      if (YAML::Node n = s.get("pace")) seg.pace = readPace(r, n, s.field("pace"));
-      sc.route.push_back(seg);
-    }
-
-    if (YAML::Node rests = root["rests"]) {
-      if (rests.IsMap()) {
-        const ScenarioFields f(r, rests, "rests", {"every_min", "duration_min", "load_off"});
-        PeriodicRests p;
-        p.every_walking_s = 60.0 * r.number(f.get("every_min", true), "rests.every_min");
-        p.duration_s = 60.0 * r.number(f.get("duration_min", true), "rests.duration_min");
-        f.flag("load_off", p.load_off);
-        sc.periodic_rests = p;
-      } else if (rests.IsSequence()) {
-        if (rests.size() > kMaxRests)
-          r.fail("rests", "has " + std::to_string(rests.size()) + " rests, more than " +
-                              std::to_string(kMaxRests));
-        for (size_t i = 0; i < rests.size(); ++i) {
-          const std::string field = ScenarioReader::index("rests", i);
-          const ScenarioFields f(r, rests[i], field, {"at_min", "duration_min", "load_off"});
-          MarchRest rest;
-          rest.at_s =
-              60.0 * r.number(f.get("at_min", true), f.field("at_min"), false, "rests[].at_min");
-          rest.duration_s = 60.0 * r.number(f.get("duration_min", true), f.field("duration_min"),
-                                            false, "rests[].duration_min");
-          f.flag("load_off", rest.load_off);
-          sc.rests.push_back(rest);
-        }
-      } else {
-        r.fail("rests", "expected {every_min, duration_min, load_off} or a list of rests");
-      }
-    }
-
-    if (YAML::Node drinking = root["drinking"]) {
-      const ScenarioFields f(r, drinking, "drinking",
-                             {"every_min", "volume_L", "at", "replace_losses"});
-      if (YAML::Node every = f.get("every_min")) {
-        const double every_s = 60.0 * r.number(every, "drinking.every_min");
-        const double volume_L = r.number(f.get("volume_L", true), "drinking.volume_L");
-        if (volume_L > 0.0) {
-          for (double t = every_s; t <= kMaxRouteDuration_s && sc.drinks.size() < kMaxDrinks;
-               t += every_s)
-            sc.drinks.push_back({t, volume_L});
-        }
-      } else if (f.get("volume_L")) {
-        r.fail("drinking.volume_L", "goes with every_min");
-      }
-      if (YAML::Node at = f.get("at")) {
-        if (f.get("every_min")) r.fail("drinking.at", "give either every_min or at, not both");
-        if (!at.IsSequence()) r.fail("drinking.at", "expected a list of {at_min, volume_L}");
-        if (at.size() > kMaxDrinks)
-          r.fail("drinking.at", "has " + std::to_string(at.size()) + " drinks, more than " +
-                                    std::to_string(kMaxDrinks));
-        for (size_t i = 0; i < at.size(); ++i) {
-          const std::string field = ScenarioReader::index("drinking.at", i);
-          const ScenarioFields d(r, at[i], field, {"at_min", "volume_L"});
-          sc.drinks.push_back({60.0 * r.number(d.get("at_min", true), d.field("at_min"), false,
-                                               "drinking.at[].at_min"),
-                               r.number(d.get("volume_L", true), d.field("volume_L"), false,
-                                        "drinking.at[].volume_L")});
-        }
-      }
-      if (YAML::Node rule = f.get("replace_losses")) {
-        const ScenarioFields d(r, rule, "drinking.replace_losses",
-                               {"every_min", "tolerated_deficit_L", "max_volume_L"});
-        physiology::AdLibitumDrinking a;
-        if (YAML::Node n = d.get("every_min"))
-          a.interval_s = 60.0 * r.number(n, "drinking.replace_losses.every_min");
-        d.number("tolerated_deficit_L", a.tolerated_deficit_L);
-        d.number("max_volume_L", a.max_volume_L);
-        sc.replace_losses = a;
-      }
-    }
-
-    if (YAML::Node env = root["environment"]) {
-      for (const char* key : {"grade_pct", "terrain_factor", "carried_load_kg"}) {
-        if (env.IsMap() && env[key])
-          r.fail(std::string("environment.") + key,
-                 "is set by the march itself (the route's grade and terrain, the load)");
-      }
-      sc.environment = physiology::parseEnvironment(env, path, "environment", sc.environment);
-    }
-    if (YAML::Node changes = root["environment_changes"]) {
-      if (!changes.IsSequence()) r.fail("environment_changes", "expected a list");
-      physiology::Environment previous = sc.environment;
-      for (size_t i = 0; i < changes.size(); ++i) {
-        const std::string f = ScenarioReader::index("environment_changes", i);
-        const ScenarioFields c(r, changes[i], f, {"at_min", "environment"});
-        physiology::EnvironmentChange change;
-        change.time_s = 60.0 * r.number(c.get("at_min", true), c.field("at_min"), false,
-                                        "environment_changes[].at_min");
-        change.environment = physiology::parseEnvironment(c.get("environment", true), path,
-                                                          c.field("environment"), previous);
-        previous = change.environment;
-        sc.environment_changes.push_back(change);
-      }
-    }
-
-    const ScenarioFields limits(r, mapOrEmpty(root, "limits"), "limits",
-                                {"core_temp_C", "body_mass_loss_pct", "heart_rate_margin_bpm",
-                                 "heart_rate_hold_min", "min_speed_m_s"});
-    limits.number("core_temp_C", sc.limits.core_temp_C);
-    limits.number("body_mass_loss_pct", sc.limits.body_mass_loss_pct);
-    limits.number("heart_rate_margin_bpm", sc.limits.heart_rate_margin_bpm);
-    if (YAML::Node n = limits.get("heart_rate_hold_min"))
-      sc.limits.heart_rate_hold_s = 60.0 * r.number(n, "limits.heart_rate_hold_min");
-    limits.number("min_speed_m_s", sc.limits.min_speed_m_s);
-
-    // The gait predictor: the sagittal model by default (seconds per solve; the full model takes
-    // minutes, README "Walking").
-    sc.gait.model = "sagittal";
-    sc.gait.guess = "compass";
-    sc.gait.intervals = 15;
-    sc.gait.verification_strides = 1;
-    sc.gait.solver.threads = 1;  // the sagittal problem is too small to share
-    const ScenarioFields gait(
-        r, mapOrEmpty(root, "gait"), "gait",
-        {"model", "intervals", "resolve_capacity_drop", "speed_step_m_s", "max_iterations"});
-    gait.text("model", sc.gait.model);
-    if (sc.gait.model != "sagittal" && sc.gait.model != "full")
-      r.fail("gait.model", "= '" + sc.gait.model + "': expected sagittal or full");
-    if (sc.gait.model == "full") {
-      const GaitScenario walk = loadGaitScenario("walk");
-      sc.gait.guess = walk.guess;
-      sc.gait.held_dofs = walk.held_dofs;
-      sc.gait.intervals = walk.intervals;
-    }
-    if (YAML::Node n = gait.get("intervals")) sc.gait.intervals = r.integer(n, "gait.intervals");
-    sc.gait.solver.max_iterations = 3000;
-    if (YAML::Node n = gait.get("max_iterations"))
-      sc.gait.solver.max_iterations = r.integer(n, "gait.max_iterations");
-    gait.number("resolve_capacity_drop", sc.resolve_capacity_drop);
-    gait.number("speed_step_m_s", sc.speed_step_m_s);
+    readLoad(r, mapOrEmpty(root, "load"), sc);
+    sc.route = readRoute(r, root);
+    if (YAML::Node rests = root["rests"]) readRests(r, rests, sc);
+    if (YAML::Node drinking = root["drinking"]) readDrinking(r, drinking, sc);
+    if (YAML::Node env = root["environment"])
+      sc.environment = readEnvironment(r, env, path, sc.environment);
+    if (YAML::Node changes = root["environment_changes"])
+      sc.environment_changes = readEnvironmentChanges(r, changes, path, sc.environment);
+    readLimits(r, mapOrEmpty(root, "limits"), sc.limits);
+    readGait(r, mapOrEmpty(root, "gait"), sc);
   } catch (const std::invalid_argument& e) {
     // The physiology readers name the file and field themselves.
     throw ScenarioError(e.what());
