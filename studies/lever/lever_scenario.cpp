@@ -99,6 +99,217 @@ double solveHands(const engine::AvatarSystem& avatar, const std::vector<int>& fr
   return worst;
 }
 
+/// The built-in avatar scaled to the preset body of `sex` and `percentile`, as a Simbody system
+/// with strength-limited joint-torque actuators (DH frames merged into compound mobilizers).
+std::unique_ptr<engine::AvatarSystem> leverAvatar(const LeverScenario& sc, int percentile) {
+  const models::AvatarDescription description =
+      models::loadAvatarDescription(models::builtinAvatarPath(false));
+  auto model = std::make_shared<const models::AvatarModel>(
+      models::scaleAvatar(description, models::presetBody(sc.sex, percentile)));
+  engine::AvatarSystemOptions options;
+  options.actuators = true;
+  options.strength_limited = true;
+  return std::make_unique<engine::AvatarSystem>(model, engine::Conversion::Merged, options);
+}
+
+/// Lowers the seat posture `q` along pelvis_tz (m) until the lowest point of the avatar touches
+/// the floor, z = 0 in ground.
+void putFeetOnFloor(const engine::AvatarSystem& avatar, const LeverScenario& sc,
+                    SimTK::State& state, Eigen::VectorXd& q) {
+  const models::AvatarModel& model = avatar.model();
+  avatar.setQ(state, q);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int p = 0; p < static_cast<int>(model.points().size()); ++p)
+    lowest = std::min(lowest, avatar.pointPosition(state, p).z());
+  const int tz = model.findFrame("pelvis_tz");
+  if (tz < 0 || model.frames()[tz].dof < 0)
+    throw ScenarioError(sc.source + ": seat.feet_on_floor: the model has no pelvis_tz DOF");
+  q[model.frames()[tz].dof] -= lowest;
+}
+
+/// The hip point of the seated avatar (`state` at the seat posture), in ground, m: the origin of
+/// the scenario's handle and wheel positions.
+Eigen::Vector3d hipPoint_G_m(const engine::AvatarSystem& avatar, const LeverScenario& sc,
+                             const SimTK::State& state) {
+  const int hip = avatar.model().findPoint("hip_point");
+  if (hip < 0) throw ScenarioError(sc.source + ": the model has no hip_point");
+  return avatar.pointPosition(state, hip);
+}
+
+/// The DOFs of the scenario's free branches, in branch order, their frame names appended to
+/// `names`; every other DOF, the global ones included, is held at the seat.
+std::vector<int> freeDofs(const engine::AvatarSystem& avatar, const LeverScenario& sc,
+                          std::vector<std::string>& names) {
+  const models::AvatarModel& model = avatar.model();
+  const std::string field = sc.source + ": ";
+  std::vector<int> free;
+  for (size_t b = 0; b < sc.free_branches.size(); ++b) {
+    const std::string& name = sc.free_branches[b];
+    bool found = false;
+    for (const models::Branch& branch : model.branches()) {
+      if (branch.name != name) continue;
+      found = true;
+      for (int f : branch.frames) {
+        if (model.frames()[f].dof < 0) continue;
+        free.push_back(model.frames()[f].dof);
+        names.push_back(model.frames()[f].name);
+      }
+    }
+    if (!found)
+      throw ScenarioError(field + "free_branches[" + std::to_string(b) + "]: unknown branch '" +
+                          name + "'");
+  }
+  for (int dof : free) {
+    if (avatar.isGlobalDof(dof))
+      throw ScenarioError(field + "free_branches: the global DOFs are held at the seat");
+  }
+  return free;
+}
+
+/// The avatar's points (indices) that hold the handle and the wheel.
+struct HandPoints {
+  int handle = -1;
+  int wheel = -1;
+};
+
+/// The scenario's handle and wheel points, two different points of the model.
+HandPoints handPoints(const models::AvatarModel& model, const LeverScenario& sc) {
+  const std::string field = sc.source + ": ";
+  HandPoints hands;
+  hands.handle = model.findPoint(sc.handle_point);
+  if (hands.handle < 0)
+    throw ScenarioError(field + "handle.point: unknown point '" + sc.handle_point + "'");
+  hands.wheel = model.findPoint(sc.wheel_point);
+  if (hands.wheel < 0)
+    throw ScenarioError(field + "wheel.point: unknown point '" + sc.wheel_point + "'");
+  if (hands.handle == hands.wheel)
+    throw ScenarioError(field + "wheel.point: is the handle's point too");
+  return hands;
+}
+
+/// The pull's held posture `q`, time and mesh, and its targets in ground (m): the handle's point
+/// on the handle's line at the time law's pace, the wheel's point on the wheel at `wheel_G`, each
+/// within its tolerance; the free DOFs at rest at both ends.
+void setPullTargets(engine::OcpProblem& p, const LeverScenario& sc, const Eigen::VectorXd& q,
+                    const Eigen::Vector3d& hip_G, const Eigen::Vector3d& wheel_G) {
+  p.held_posture = q;
+  p.duration_s = sc.duration_s;
+  p.intervals = sc.intervals;
+  p.transcription = sc.transcription;
+  p.interpolate_torque_midpoints = sc.interpolate_torque_midpoints;
+  const LeverScenario scenario = sc;
+  p.point_targets.push_back(
+      {sc.handle_point,
+       [scenario, hip_G](double t) { return handleTarget_G_m(scenario, hip_G, t); }, true, 0.0,
+       sc.path_tolerance_m});
+  p.point_targets.push_back(
+      {sc.wheel_point, [wheel_G](double) { return wheel_G; }, true, 0.0, sc.wheel_tolerance_m});
+  for (const std::string& name : p.free_dofs) {
+    p.initial_u[name] = 0.0;
+    p.final_u[name] = 0.0;
+  }
+}
+
+/// The goal: the weighted metabolic energy, effort (each actuated free DOF's torque scaled by its
+/// strength at the seat posture `q`, N m), displacement and torque rate; the basal rate the
+/// scenario's or Mifflin-St Jeor's for the avatar (W); strength limits as the scenario says.
+void setPullGoals(engine::OcpProblem& p, const LeverScenario& sc,
+                  const engine::AvatarSystem& avatar, const std::vector<int>& free,
+                  const Eigen::VectorXd& q) {
+  p.effort_weight = sc.effort_weight;
+  p.displacement_weight = sc.displacement_weight;
+  p.torque_rate_weight = sc.torque_rate_weight;
+  if (sc.effort_weight > 0.0) {
+    for (size_t i = 0; i < free.size(); ++i) {
+      if (!avatar.strength().isActuated(free[i])) continue;
+      const double peak = avatar.strength().maxTorque(free[i], q[free[i]], 0.0);
+      if (peak > 0.0) p.torque_scale[p.free_dofs[i]] = peak;
+    }
+  }
+  p.metabolic_weight = sc.metabolic_weight;
+  p.default_maintenance_heat = sc.maintenance_heat_W_Nm;
+  p.smooth_abs_epsilon = sc.smooth_abs_epsilon;
+  if (sc.basal_rate_W) {
+    p.basal_rate_W = *sc.basal_rate_W;
+  } else {
+    p.basal_rate_W = basalRate_W(avatar.model(), sc.age_years);
+  }
+  p.strength_limits = sc.strength_limits;
+}
+
+/// The handle's resistance (N, ground): constant, opposing the motion along the line; set on the
+/// avatar as its external load.
+void setHandleResistance(LeverSetup& setup, const LeverScenario& sc) {
+  const Eigen::Vector3d resistance =
+      sc.resistance_N * (sc.handle_start_m - sc.handle_end_m).normalized();
+  setup.loads.push_back({sc.handle_point, [resistance](double) { return resistance; },
+                         [](double) { return Eigen::Vector3d::Zero(); }});
+  setup.avatar->setExternalLoads(setup.loads);
+}
+
+/// The posture the hands' IK starts from and pulls toward: the seat posture `q` with the
+/// shoulders flexed 40 deg and the elbows 60 deg, where those DOFs are free.
+Eigen::VectorXd reachingPosture(const models::AvatarModel& model, const std::vector<int>& free,
+                                const Eigen::VectorXd& q) {
+  Eigen::VectorXd q_ref = q;
+  for (const char* side : {"r", "l"}) {
+    const std::string s(side);
+    for (const auto& [dof, deg] : std::vector<std::pair<std::string, double>>{
+             {"shoulder_flexion_" + s, 40.0}, {"elbow_flexion_" + s, 60.0}}) {
+      const int f = model.findFrame(dof);
+      if (f >= 0 && model.frames()[f].dof >= 0 &&
+          std::find(free.begin(), free.end(), model.frames()[f].dof) != free.end())
+        q_ref[model.frames()[f].dof] += deg * kDegToRad;
+    }
+  }
+  return q_ref;
+}
+
+/// The initial guess at the Hermite–Simpson points (2 intervals + 1): the posture moves from
+/// `start` to `end` with the handle's time law (its rates by differences of step 1e-4 in t / T);
+/// the torques are those of inverse dynamics along it, with the handle's resistance, so the guess
+/// satisfies the dynamics. Columns q/, u/, udot/, tau/ of `free_dofs`; `state` is the scratch.
+engine::Trajectory pullGuess(const engine::AvatarSystem& avatar, SimTK::State& state,
+                             const LeverScenario& sc, const std::vector<int>& free,
+                             const std::vector<std::string>& free_dofs,
+                             const Eigen::VectorXd& start, const Eigen::VectorXd& end) {
+  std::vector<std::string> columns;
+  for (const char* kind : {"q/", "u/", "udot/", "tau/"}) {
+    for (const std::string& name : free_dofs) columns.push_back(kind + name);
+  }
+  engine::Trajectory guess(columns);
+  const int nf = static_cast<int>(free.size());
+  const int rows = 2 * std::max(1, sc.intervals) + 1;
+  const Eigen::VectorXd delta = end - start;
+  constexpr double kStep = 1e-4;
+  for (int k = 0; k < rows; ++k) {
+    const double s = static_cast<double>(k) / (rows - 1), T = sc.duration_s;
+    const double f = pathFraction(sc.time_law, s);
+    const double df = (pathFraction(sc.time_law, std::min(1.0, s + kStep)) -
+                       pathFraction(sc.time_law, std::max(0.0, s - kStep))) /
+                      (std::min(1.0, s + kStep) - std::max(0.0, s - kStep));
+    const double ddf = (pathFraction(sc.time_law, std::min(1.0, s + kStep)) - 2.0 * f +
+                        pathFraction(sc.time_law, std::max(0.0, s - kStep))) /
+                       (kStep * kStep);
+    const Eigen::VectorXd qk = start + f * delta;
+    const Eigen::VectorXd uk = (df / T) * delta;
+    const Eigen::VectorXd udk = (s > 0.0 && s < 1.0 ? ddf / (T * T) : 0.0) * delta;
+    state.setTime(s * T);  // the handle's resistance is a force element of the avatar
+    avatar.setQ(state, qk);
+    avatar.setU(state, uk);
+    const Eigen::VectorXd tau = avatar.inverseDynamics(state, udk);
+    Eigen::VectorXd row(4 * nf);
+    for (int i = 0; i < nf; ++i) {
+      row[i] = qk[free[i]];
+      row[nf + i] = uk[free[i]];
+      row[2 * nf + i] = udk[free[i]];
+      row[3 * nf + i] = tau[free[i]];
+    }
+    guess.append(s * sc.duration_s, row);
+  }
+  return guess;
+}
+
 }  // namespace
 
 const models::FieldRanges& leverScenarioRanges() {
@@ -260,171 +471,39 @@ LeverSetup buildLever(const LeverScenario& sc, int percentile) {
   if (percentile != 5 && percentile != 50 && percentile != 95)
     throw std::invalid_argument("percentile " + std::to_string(percentile) +
                                 ": expected 5, 50 or 95");
-  const std::string field = sc.source + ": ";
-  const models::AvatarDescription description =
-      models::loadAvatarDescription(models::builtinAvatarPath(false));
-  auto model = std::make_shared<const models::AvatarModel>(
-      models::scaleAvatar(description, models::presetBody(sc.sex, percentile)));
-
   LeverSetup setup;
-  engine::AvatarSystemOptions options;
-  options.actuators = true;
-  options.strength_limited = true;
-  setup.avatar = std::make_unique<engine::AvatarSystem>(model, engine::Conversion::Merged, options);
+  setup.avatar = leverAvatar(sc, percentile);
   const engine::AvatarSystem& avatar = *setup.avatar;
+  const models::AvatarModel& model = avatar.model();
 
-  // Seat posture, held DOFs.
-  Eigen::VectorXd q = scenarioPosture(*model, sc.seat_posture, sc.source, "seat.posture",
-                                      model->neutralPosture(), JointLimitCheck{true, ""});
+  Eigen::VectorXd q = scenarioPosture(model, sc.seat_posture, sc.source, "seat.posture",
+                                      model.neutralPosture(), JointLimitCheck{true, ""});
   SimTK::State state = avatar.makeState();
-  if (sc.feet_on_floor) {
-    avatar.setQ(state, q);
-    double lowest = std::numeric_limits<double>::infinity();
-    for (int p = 0; p < static_cast<int>(model->points().size()); ++p)
-      lowest = std::min(lowest, avatar.pointPosition(state, p).z());
-    const int tz = model->findFrame("pelvis_tz");
-    if (tz < 0 || model->frames()[tz].dof < 0)
-      throw ScenarioError(field + "seat.feet_on_floor: the model has no pelvis_tz DOF");
-    q[model->frames()[tz].dof] -= lowest;
-  }
+  if (sc.feet_on_floor) putFeetOnFloor(avatar, sc, state, q);
   avatar.setQ(state, q);
-  const int hip = model->findPoint("hip_point");
-  if (hip < 0) throw ScenarioError(field + "the model has no hip_point");
-  setup.hip_point_G_m = avatar.pointPosition(state, hip);
+  setup.hip_point_G_m = hipPoint_G_m(avatar, sc, state);
   setup.seat_posture = q;
 
-  // Free DOFs: the named branches.
   engine::OcpProblem& p = setup.problem;
-  std::vector<int> free;
-  for (size_t b = 0; b < sc.free_branches.size(); ++b) {
-    const std::string& name = sc.free_branches[b];
-    bool found = false;
-    for (const models::Branch& branch : model->branches()) {
-      if (branch.name != name) continue;
-      found = true;
-      for (int f : branch.frames) {
-        if (model->frames()[f].dof < 0) continue;
-        free.push_back(model->frames()[f].dof);
-        p.free_dofs.push_back(model->frames()[f].name);
-      }
-    }
-    if (!found)
-      throw ScenarioError(field + "free_branches[" + std::to_string(b) + "]: unknown branch '" +
-                          name + "'");
-  }
-  for (int dof : free) {
-    if (avatar.isGlobalDof(dof))
-      throw ScenarioError(field + "free_branches: the global DOFs are held at the seat");
-  }
-
-  const int handle = model->findPoint(sc.handle_point);
-  if (handle < 0)
-    throw ScenarioError(field + "handle.point: unknown point '" + sc.handle_point + "'");
-  const int wheel = model->findPoint(sc.wheel_point);
-  if (wheel < 0) throw ScenarioError(field + "wheel.point: unknown point '" + sc.wheel_point + "'");
-  if (handle == wheel) throw ScenarioError(field + "wheel.point: is the handle's point too");
-
+  const std::vector<int> free = freeDofs(avatar, sc, p.free_dofs);
+  const HandPoints hands = handPoints(model, sc);
   const Eigen::Vector3d hip_G = setup.hip_point_G_m;
   const Eigen::Vector3d wheel_G = hip_G + sc.wheel_m;
-  p.held_posture = q;
-  p.duration_s = sc.duration_s;
-  p.intervals = sc.intervals;
-  p.transcription = sc.transcription;
-  p.interpolate_torque_midpoints = sc.interpolate_torque_midpoints;
-  const LeverScenario scenario = sc;
-  p.point_targets.push_back(
-      {sc.handle_point,
-       [scenario, hip_G](double t) { return handleTarget_G_m(scenario, hip_G, t); }, true, 0.0,
-       sc.path_tolerance_m});
-  p.point_targets.push_back(
-      {sc.wheel_point, [wheel_G](double) { return wheel_G; }, true, 0.0, sc.wheel_tolerance_m});
-  for (const std::string& name : p.free_dofs) {
-    p.initial_u[name] = 0.0;
-    p.final_u[name] = 0.0;
-  }
-  p.effort_weight = sc.effort_weight;
-  p.displacement_weight = sc.displacement_weight;
-  p.torque_rate_weight = sc.torque_rate_weight;
-  if (sc.effort_weight > 0.0) {
-    for (size_t i = 0; i < free.size(); ++i) {
-      if (!avatar.strength().isActuated(free[i])) continue;
-      const double peak = avatar.strength().maxTorque(free[i], q[free[i]], 0.0);
-      if (peak > 0.0) p.torque_scale[p.free_dofs[i]] = peak;
-    }
-  }
-  p.metabolic_weight = sc.metabolic_weight;
-  p.default_maintenance_heat = sc.maintenance_heat_W_Nm;
-  p.smooth_abs_epsilon = sc.smooth_abs_epsilon;
-  if (sc.basal_rate_W) {
-    p.basal_rate_W = *sc.basal_rate_W;
-  } else {
-    p.basal_rate_W = basalRate_W(*model, sc.age_years);
-  }
-  p.strength_limits = sc.strength_limits;
+  setPullTargets(p, sc, q, hip_G, wheel_G);
+  setPullGoals(p, sc, avatar, free, q);
+  setHandleResistance(setup, sc);
 
-  // The handle's resistance: constant, opposing the motion along the line.
-  const Eigen::Vector3d resistance =
-      sc.resistance_N * (sc.handle_start_m - sc.handle_end_m).normalized();
-  setup.loads.push_back({sc.handle_point, [resistance](double) { return resistance; },
-                         [](double) { return Eigen::Vector3d::Zero(); }});
-  setup.avatar->setExternalLoads(setup.loads);
-
-  // Initial guess: hands on their targets at both ends (IK from a reaching posture).
-  Eigen::VectorXd q_ref = q;
-  for (const char* side : {"r", "l"}) {
-    const std::string s(side);
-    for (const auto& [dof, deg] : std::vector<std::pair<std::string, double>>{
-             {"shoulder_flexion_" + s, 40.0}, {"elbow_flexion_" + s, 60.0}}) {
-      const int f = model->findFrame(dof);
-      if (f >= 0 && model->frames()[f].dof >= 0 &&
-          std::find(free.begin(), free.end(), model->frames()[f].dof) != free.end())
-        q_ref[model->frames()[f].dof] += deg * kDegToRad;
-    }
-  }
+  const Eigen::VectorXd q_ref = reachingPosture(model, free, q);
   setup.start_posture = q_ref;
-  setup.start_miss_m =
-      solveHands(avatar, free, {handle, wheel}, {handleTarget_G_m(sc, hip_G, 0.0), wheel_G}, q_ref,
-                 setup.start_posture, setup.start_miss_point);
+  setup.start_miss_m = solveHands(avatar, free, {hands.handle, hands.wheel},
+                                  {handleTarget_G_m(sc, hip_G, 0.0), wheel_G}, q_ref,
+                                  setup.start_posture, setup.start_miss_point);
   setup.end_posture = setup.start_posture;
-  setup.end_miss_m = solveHands(avatar, free, {handle, wheel},
+  setup.end_miss_m = solveHands(avatar, free, {hands.handle, hands.wheel},
                                 {handleTarget_G_m(sc, hip_G, sc.duration_s), wheel_G}, q_ref,
                                 setup.end_posture, setup.end_miss_point);
-  // Between them the posture moves with the handle's time law; the torques are those of inverse
-  // dynamics along it, with the handle's resistance, so the guess satisfies the dynamics.
-  std::vector<std::string> columns;
-  for (const char* kind : {"q/", "u/", "udot/", "tau/"}) {
-    for (const std::string& name : p.free_dofs) columns.push_back(kind + name);
-  }
-  setup.guess = engine::Trajectory(columns);
-  const int nf = static_cast<int>(free.size());
-  const int rows = 2 * std::max(1, sc.intervals) + 1;
-  const Eigen::VectorXd delta = setup.end_posture - setup.start_posture;
-  constexpr double kStep = 1e-4;
-  for (int k = 0; k < rows; ++k) {
-    const double s = static_cast<double>(k) / (rows - 1), T = sc.duration_s;
-    const double f = pathFraction(sc.time_law, s);
-    const double df = (pathFraction(sc.time_law, std::min(1.0, s + kStep)) -
-                       pathFraction(sc.time_law, std::max(0.0, s - kStep))) /
-                      (std::min(1.0, s + kStep) - std::max(0.0, s - kStep));
-    const double ddf = (pathFraction(sc.time_law, std::min(1.0, s + kStep)) - 2.0 * f +
-                        pathFraction(sc.time_law, std::max(0.0, s - kStep))) /
-                       (kStep * kStep);
-    const Eigen::VectorXd qk = setup.start_posture + f * delta;
-    const Eigen::VectorXd uk = (df / T) * delta;
-    const Eigen::VectorXd udk = (s > 0.0 && s < 1.0 ? ddf / (T * T) : 0.0) * delta;
-    state.setTime(s * T);  // the handle's resistance is a force element of the avatar
-    avatar.setQ(state, qk);
-    avatar.setU(state, uk);
-    const Eigen::VectorXd tau = avatar.inverseDynamics(state, udk);
-    Eigen::VectorXd row(4 * nf);
-    for (int i = 0; i < nf; ++i) {
-      row[i] = qk[free[i]];
-      row[nf + i] = uk[free[i]];
-      row[2 * nf + i] = udk[free[i]];
-      row[3 * nf + i] = tau[free[i]];
-    }
-    setup.guess.append(s * sc.duration_s, row);
-  }
+  setup.guess =
+      pullGuess(avatar, state, sc, free, p.free_dofs, setup.start_posture, setup.end_posture);
   return setup;
 }
 
