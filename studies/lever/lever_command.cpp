@@ -66,6 +66,160 @@ void writePlots(ResultFolder& folder, const engine::Trajectory& t,
   }
 }
 
+/// The scenario (a file or the built-in) with the command line's --intervals, checked and named
+/// by its flag.
+LeverScenario scenarioOf(const LeverCommandOptions& o) {
+  LeverScenario sc = loadLeverScenario(o.scenario);
+  if (o.intervals) {
+    if (*o.intervals < 1)
+      throw std::invalid_argument("--intervals " + std::to_string(*o.intervals) +
+                                  ": must be at least 1");
+    sc.intervals = *o.intervals;
+  }
+  return sc;
+}
+
+/// The reference body: --percentile, or the scenario's; 5, 50 or 95.
+int percentileOf(const LeverCommandOptions& o, const LeverScenario& sc) {
+  const int percentile = o.percentile.value_or(sc.percentile);
+  if (percentile != 5 && percentile != 50 && percentile != 95)
+    throw std::invalid_argument("--percentile " + std::to_string(percentile) +
+                                ": expected 5, 50 or 95");
+  return percentile;
+}
+
+/// The run's inputs in summary.json: the scenario's name, the body, the mesh and the free DOFs.
+void describeRun(nlohmann::json& summary, const LeverScenario& sc, const LeverSetup& setup,
+                 int percentile) {
+  summary["scenario"] = sc.name;
+  summary["percentile"] = percentile;
+  summary["intervals"] = sc.intervals;
+  summary["transcription"] = sc.transcription;
+  summary["free_dofs"] = setup.problem.free_dofs.size();
+}
+
+/// Seals a run that ended without a solution: `summary` with `status` (unreachable, failed) and
+/// `message` as summary.json, printed on `out`; the status and message on `err`. Returns the exit
+/// code 1.
+int sealUnsolvedRun(ResultFolder& folder, const nlohmann::json& summary, const std::string& status,
+                    const std::string& message, std::ostream& out, std::ostream& err) {
+  nlohmann::json j = nlohmann::json::object();
+  j.update(summary);
+  j["status"] = status;
+  j["message"] = message;
+  folder.writeJson("summary.json", j);
+  folder.commit();
+  err << "dhsim lever: " << status << ": " << message << "\n";
+  out << j.dump(2) << "\n";
+  return 1;
+}
+
+/// Why a hand cannot reach its target at the start or the end of the pull (its IK posture within
+/// the joint limits misses the target by more than kReachSlack_m beyond the target's tolerance);
+/// none when both hands reach both.
+std::optional<std::string> unreachableTarget(const LeverSetup& setup, const LeverScenario& sc) {
+  for (const auto& [miss, point, when] :
+       {std::tuple{setup.start_miss_m, setup.start_miss_point, 0.0},
+        std::tuple{setup.end_miss_m, setup.end_miss_point, sc.duration_s}}) {
+    const double slack =
+        kReachSlack_m + (point == sc.handle_point ? sc.path_tolerance_m : sc.wheel_tolerance_m);
+    if (miss > slack) {
+      char text[256];
+      std::snprintf(text, sizeof text,
+                    "point '%s' cannot reach its target at t = %.3g s: the closest posture "
+                    "within the joint limits misses it by %.3f m",
+                    point.c_str(), when, miss);
+      return std::string(text);
+    }
+  }
+  return std::nullopt;
+}
+
+/// Solves the pull by direct collocation from the setup's guess, with the size of the problem and
+/// Ipopt's iterations as progress lines on `err` unless --quiet.
+engine::OcpSolution solvePull(const LeverCommandOptions& o, const LeverScenario& sc,
+                              LeverSetup& setup, int percentile, std::ostream& err) {
+  engine::CollocationOptions options = leverSolverOptions(sc);
+  if (!o.quiet) {
+    err << "dhsim lever: " << setup.problem.free_dofs.size() << " free DOFs, " << sc.intervals
+        << " " << sc.transcription << " intervals, percentile " << percentile << "\n";
+    options.ipopt.progress = [&err](int iteration, double objective, double infeasibility) {
+      char line[128];
+      std::snprintf(line, sizeof line,
+                    "lever: iteration %4d  objective %12.6g  infeasibility %9.3e\n", iteration,
+                    objective, infeasibility);
+      err << line << std::flush;
+      return true;
+    };
+  }
+  applyLeverGuess(setup);
+  return engine::solveCollocation(*setup.avatar, setup.problem, options);
+}
+
+/// Ipopt's account of the solve in summary.json.
+void recordSolve(nlohmann::json& summary, const engine::OcpSolution& solution) {
+  summary["iterations"] = solution.iterations;
+  summary["ipopt_status"] = solution.status;
+  summary["objective"] = solution.objective;
+  summary["max_constraint_violation"] = solution.max_constraint_violation;
+}
+
+/// What a solved pull is checked and reported by besides its own trajectory.
+struct PullMeasures {
+  LeverPathCheck path;           ///< the hands against their targets
+  engine::Trajectory metabolic;  ///< the metabolic rate along the motion, W
+  VerificationReport report;     ///< the motion replayed in Simbody's forward simulator
+};
+
+/// The solved pull's hand path, metabolic rate and verification, their headline numbers added to
+/// `summary`.
+PullMeasures measurePull(const LeverSetup& setup, const LeverScenario& sc,
+                         const engine::OcpSolution& solution, nlohmann::json& summary) {
+  PullMeasures m{checkLeverPath(setup, sc, solution.trajectory),
+                 metabolicRate(*setup.avatar, setup.problem, solution.trajectory),
+                 verifySolution(*setup.avatar, setup.problem, solution, VerificationOptions{})};
+  // The goal's own value (smoothed, the transcription's quadrature) when it is the goal; the
+  // trapezoid of the exact rate otherwise.
+  const double trapezoid_J = integrateTrapezoid(m.metabolic, "metabolic/total_W");
+  summary["metabolic_energy_J"] = sc.metabolic_weight > 0.0 && solution.goals.count("metabolic")
+                                      ? solution.goals.at("metabolic") / sc.metabolic_weight
+                                      : trapezoid_J;
+  summary["metabolic_energy_trapezoid_J"] = trapezoid_J;
+  summary["basal_rate_W"] = setup.problem.basal_rate_W;
+  summary["goals"] = solution.goals;
+  summary["peak_torque_Nm"] = peakTorques(solution.trajectory, setup.problem.free_dofs);
+  summary["path"] = {{"max_handle_error_mm", 1000.0 * m.path.max_handle_error_m},
+                     {"max_wheel_error_mm", 1000.0 * m.path.max_wheel_error_m},
+                     {"tolerance_mm", 1000.0 * sc.path_tolerance_m}};
+  summary["verification"] = verificationJson(m.report);
+  return m;
+}
+
+/// Writes a solved pull into `folder` and commits it: solution.sto, metabolic.sto, hand_path.sto,
+/// verification.json, motion.glb, the plots, timing.json and `summary` (with its measures) as
+/// summary.json; prints the summary and the timing on `out`.
+void writeSolvedPull(ResultFolder& folder, const LeverSetup& setup, const LeverScenario& sc,
+                     const engine::OcpSolution& solution, int percentile, nlohmann::json& summary,
+                     std::ostream& out) {
+  const nlohmann::json timing = {{"solve_time_s", solution.wall_s}};
+  const PullMeasures m = measurePull(setup, sc, solution, summary);
+  const auto angular = engine::angularColumns(setup.avatar->model());
+  engine::writeSto(solution.trajectory, folder.path("solution.sto"), angular, "lever solution",
+                   {{"percentile", std::to_string(percentile)}});
+  engine::writeSto(m.metabolic, folder.path("metabolic.sto"), angular, "lever metabolic rate");
+  engine::writeSto(m.path.hand_path, folder.path("hand_path.sto"), {}, "lever hand path");
+  folder.writeJson("verification.json", verificationJson(m.report));
+  engine::exportMotionGlb(*setup.avatar, fullMotion(setup, solution.trajectory),
+                          folder.path("motion.glb"));
+  writePlots(folder, solution.trajectory, setup.problem.free_dofs);
+  folder.writeJson("timing.json", timing);
+  folder.writeJson("summary.json", summary);
+  folder.commit();
+  nlohmann::json printed = summary;
+  printed.update(timing);
+  out << printed.dump(2) << "\n";
+}
+
 }  // namespace
 
 int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -74,17 +228,8 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
   int percentile = 50;
   try {
     if (o.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
-    sc = loadLeverScenario(o.scenario);
-    if (o.intervals) {
-      if (*o.intervals < 1)
-        throw std::invalid_argument("--intervals " + std::to_string(*o.intervals) +
-                                    ": must be at least 1");
-      sc.intervals = *o.intervals;
-    }
-    percentile = o.percentile.value_or(sc.percentile);
-    if (percentile != 5 && percentile != 50 && percentile != 95)
-      throw std::invalid_argument("--percentile " + std::to_string(percentile) +
-                                  ": expected 5, 50 or 95");
+    sc = scenarioOf(o);
+    percentile = percentileOf(o, sc);
     setup.emplace(buildLever(sc, percentile));
   } catch (const ScenarioError& e) {
     err << "dhsim lever: error: " << e.what() << "\n";
@@ -105,100 +250,16 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
   try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
                                std::filesystem::copy_options::overwrite_existing);
-    summary["scenario"] = sc.name;
-    summary["percentile"] = percentile;
-    summary["intervals"] = sc.intervals;
-    summary["transcription"] = sc.transcription;
-    summary["free_dofs"] = setup->problem.free_dofs.size();
-
-    auto fail = [&](const std::string& status, const std::string& message, nlohmann::json j) {
-      j.update(summary);
-      j["status"] = status;
-      j["message"] = message;
-      folder.writeJson("summary.json", j);
-      folder.commit();
-      err << "dhsim lever: " << status << ": " << message << "\n";
-      out << j.dump(2) << "\n";
-      return 1;
-    };
-
+    describeRun(summary, sc, *setup, percentile);
     // A target no posture reaches: say so without a long, hopeless solve.
-    for (const auto& [miss, point, when] :
-         {std::tuple{setup->start_miss_m, setup->start_miss_point, 0.0},
-          std::tuple{setup->end_miss_m, setup->end_miss_point, sc.duration_s}}) {
-      const double slack =
-          kReachSlack_m + (point == sc.handle_point ? sc.path_tolerance_m : sc.wheel_tolerance_m);
-      if (miss > slack) {
-        char text[256];
-        std::snprintf(text, sizeof text,
-                      "point '%s' cannot reach its target at t = %.3g s: the closest posture "
-                      "within the joint limits misses it by %.3f m",
-                      point.c_str(), when, miss);
-        return fail("unreachable", text, nlohmann::json::object());
-      }
-    }
-
-    engine::CollocationOptions options = leverSolverOptions(sc);
-    if (!o.quiet) {
-      err << "dhsim lever: " << setup->problem.free_dofs.size() << " free DOFs, " << sc.intervals
-          << " " << sc.transcription << " intervals, percentile " << percentile << "\n";
-      options.ipopt.progress = [&err](int iteration, double objective, double infeasibility) {
-        char line[128];
-        std::snprintf(line, sizeof line,
-                      "lever: iteration %4d  objective %12.6g  infeasibility %9.3e\n", iteration,
-                      objective, infeasibility);
-        err << line << std::flush;
-        return true;
-      };
-    }
-    applyLeverGuess(*setup);
-    const engine::OcpSolution solution =
-        engine::solveCollocation(*setup->avatar, setup->problem, options);
-
-    summary["iterations"] = solution.iterations;
-    const nlohmann::json timing = {{"solve_time_s", solution.wall_s}};
-    summary["ipopt_status"] = solution.status;
-    summary["objective"] = solution.objective;
-    summary["max_constraint_violation"] = solution.max_constraint_violation;
-    if (!solution.success) return fail("failed", solution.message, nlohmann::json::object());
+    if (const std::optional<std::string> unreachable = unreachableTarget(*setup, sc))
+      return sealUnsolvedRun(folder, summary, "unreachable", *unreachable, out, err);
+    const engine::OcpSolution solution = solvePull(o, sc, *setup, percentile, err);
+    recordSolve(summary, solution);
+    if (!solution.success)
+      return sealUnsolvedRun(folder, summary, "failed", solution.message, out, err);
     summary["status"] = "solved";
-
-    const LeverPathCheck path = checkLeverPath(*setup, sc, solution.trajectory);
-    const engine::Trajectory metabolic =
-        metabolicRate(*setup->avatar, setup->problem, solution.trajectory);
-    const VerificationReport report =
-        verifySolution(*setup->avatar, setup->problem, solution, VerificationOptions{});
-
-    // The goal's own value (smoothed, the transcription's quadrature) when it is the goal; the
-    // trapezoid of the exact rate otherwise.
-    const double trapezoid_J = integrateTrapezoid(metabolic, "metabolic/total_W");
-    summary["metabolic_energy_J"] = sc.metabolic_weight > 0.0 && solution.goals.count("metabolic")
-                                        ? solution.goals.at("metabolic") / sc.metabolic_weight
-                                        : trapezoid_J;
-    summary["metabolic_energy_trapezoid_J"] = trapezoid_J;
-    summary["basal_rate_W"] = setup->problem.basal_rate_W;
-    summary["goals"] = solution.goals;
-    summary["peak_torque_Nm"] = peakTorques(solution.trajectory, setup->problem.free_dofs);
-    summary["path"] = {{"max_handle_error_mm", 1000.0 * path.max_handle_error_m},
-                       {"max_wheel_error_mm", 1000.0 * path.max_wheel_error_m},
-                       {"tolerance_mm", 1000.0 * sc.path_tolerance_m}};
-    summary["verification"] = verificationJson(report);
-
-    const auto angular = engine::angularColumns(setup->avatar->model());
-    engine::writeSto(solution.trajectory, folder.path("solution.sto"), angular, "lever solution",
-                     {{"percentile", std::to_string(percentile)}});
-    engine::writeSto(metabolic, folder.path("metabolic.sto"), angular, "lever metabolic rate");
-    engine::writeSto(path.hand_path, folder.path("hand_path.sto"), {}, "lever hand path");
-    folder.writeJson("verification.json", verificationJson(report));
-    engine::exportMotionGlb(*setup->avatar, fullMotion(*setup, solution.trajectory),
-                            folder.path("motion.glb"));
-    writePlots(folder, solution.trajectory, setup->problem.free_dofs);
-    folder.writeJson("timing.json", timing);
-    folder.writeJson("summary.json", summary);
-    folder.commit();
-    nlohmann::json printed = summary;
-    printed.update(timing);
-    out << printed.dump(2) << "\n";
+    writeSolvedPull(folder, *setup, sc, solution, percentile, summary, out);
     return 0;
   } catch (const std::exception& e) {
     return sealFailedRun(folder, summary, e.what(), "dhsim lever", err);
