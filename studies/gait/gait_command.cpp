@@ -59,6 +59,126 @@ GaitScenario scenarioOf(const GaitCommandOptions& o) {
   return sc;
 }
 
+/// The run's inputs in summary.json: the scenario and its overrides, the body, the model and the
+/// mesh.
+void describeRun(nlohmann::json& summary, const GaitSetup& setup) {
+  const GaitScenario& sc = setup.scenario;
+  summary["scenario"] = sc.name;
+  summary["speed_m_s"] = sc.speed_m_s;
+  summary["load_kg"] = sc.load_kg;
+  summary["load_placement"] = sc.load_placement;
+  summary["grade_pct"] = sc.grade_pct;
+  summary["terrain"] = sc.terrain;
+  summary["model"] = sc.model;
+  summary["body_mass_kg"] = setup.body_mass_kg;
+  summary["stature_m"] = setup.avatar->model().body().stature_m;
+  summary["free_dofs"] = setup.problem.free_dofs.size();
+  summary["intervals"] = sc.intervals;
+  summary["half_stride"] = sc.half_stride;
+  summary["residual_actuators"] = sc.residual_actuators;
+}
+
+/// Solves the gait (after the simpler gait of its guess, when it has one), with the problem's
+/// size, each stage and Ipopt's iterations as progress lines on `err` unless `quiet`.
+GaitSolve solveWithProgress(GaitSetup& setup, bool quiet, std::ostream& err) {
+  const GaitScenario& sc = setup.scenario;
+  engine::CollocationOptions options = gaitSolverOptions(sc);
+  if (!quiet) {
+    err << "dhsim gait: " << setup.problem.free_dofs.size() << " free DOFs, " << sc.intervals
+        << " Hermite-Simpson intervals over " << (sc.half_stride ? "half a" : "a whole")
+        << " stride, " << sc.speed_m_s << " m/s, " << sc.load_kg << " kg load, grade "
+        << sc.grade_pct << "%, terrain " << sc.terrain << "\n";
+    options.ipopt.progress = [&err](int iteration, double objective, double infeasibility) {
+      char line[128];
+      std::snprintf(line, sizeof line,
+                    "gait: iteration %4d  objective %12.6g  infeasibility %9.3e\n", iteration,
+                    objective, infeasibility);
+      err << line << std::flush;
+      return true;
+    };
+  }
+  return solveGait(setup, options, [&](const std::string& stage) {
+    if (quiet) return;
+    if (stage == "sagittal guess")
+      err << "dhsim gait: the sagittal model first, for the initial guess\n";
+    else if (stage == "arms-held guess")
+      err << "dhsim gait: the gait with the arms held first, for the initial guess\n";
+    else
+      err << "dhsim gait: the gait\n";
+  });
+}
+
+/// How the guess was made and Ipopt's account of the solve in summary.json.
+void recordSolve(nlohmann::json& summary, const GaitSolve& solve) {
+  const engine::OcpSolution& solution = solve.solution;
+  summary["guess"] = solve.guess;
+  if (solve.guess_iterations > 0) {
+    summary["guess_solve"] = {{"ipopt_status", solve.guess_status},
+                              {"iterations", solve.guess_iterations},
+                              {"solve_time_s", solve.guess_s}};
+  }
+  summary["ipopt_status"] = solution.status;
+  summary["iterations"] = solution.iterations;
+  summary["solve_time_s"] = solution.wall_s;
+  summary["objective"] = solution.objective;
+  summary["goals"] = solution.goals;
+  summary["max_constraint_violation"] = solution.max_constraint_violation;
+}
+
+/// The whole stride replayed over the scenario's strides in the forward simulator, with the
+/// replay's time as progress lines on `err` (each quarter stride) unless `quiet`.
+GaitVerification replayStrides(const GaitSetup& setup, const engine::Trajectory& stride, bool quiet,
+                               std::ostream& err) {
+  const GaitScenario& sc = setup.scenario;
+  if (!quiet) err << "dhsim gait: replaying three strides in the forward simulator\n";
+  GaitVerificationOptions replay;
+  replay.strides = sc.verification_strides;
+  replay.feedback_frequency_hz = sc.verification_frequency_hz;
+  replay.feedback_damping_ratio = sc.verification_damping_ratio;
+  double reported_s = 0.0;
+  if (!quiet) {
+    replay.progress = [&](double t) {
+      if (t < reported_s + 0.25 * stride.duration_s()) return;
+      reported_s = t;
+      char line[96];
+      std::snprintf(line, sizeof line, "gait replay: t = %.3f s of %.3f s\n", t,
+                    replay.strides * stride.duration_s());
+      err << line << std::flush;
+    };
+  }
+  return verifyGait(setup, stride, replay);
+}
+
+/// Writes a solved gait into `folder` and commits it: the whole stride as solution.sto, its
+/// ground reactions (grf.sto) and metabolic rate (metabolic.sto), its measures and verification
+/// in `summary` (summary.json) and verification.json, motion.glb over the replayed strides and the
+/// plots.
+void writeSolvedGait(ResultFolder& folder, const GaitSetup& setup,
+                     const engine::OcpSolution& solution, bool quiet, nlohmann::json& summary,
+                     std::ostream& err) {
+  const GaitScenario& sc = setup.scenario;
+  const engine::Trajectory stride = wholeStride(setup, solution.trajectory);
+  const engine::Trajectory reactions = groundReactions(setup, stride);
+  const GaitMeasures measures = measureGait(setup, stride, reactions);
+  summary.update(gaitMeasuresJson(measures));
+  const auto angular = engine::angularColumns(setup.avatar->model());
+  engine::writeSto(stride, folder.path("solution.sto"), angular, "gait solution",
+                   {{"speed_m_s", std::to_string(sc.speed_m_s)}});
+  engine::writeSto(reactions, folder.path("grf.sto"), angular, "gait ground reactions");
+  engine::writeSto(metabolicRate(*setup.avatar, setup.problem, stride),
+                   folder.path("metabolic.sto"), angular, "gait metabolic rate");
+  const GaitVerification verification = replayStrides(setup, stride, quiet, err);
+  summary["verification"] = gaitVerificationJson(verification);
+
+  folder.writeJson("verification.json", gaitVerificationJson(verification));
+  engine::exportMotionGlb(*setup.avatar,
+                          fullPostures(setup, repeatedStrides(stride, sc.verification_strides)),
+                          folder.path("motion.glb"));
+  writeGaitPlots(folder, "", setup, stride, reactions);
+  folder.writeJson("summary.json", summary);
+  folder.commit();
+}
+
 }  // namespace
 
 int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -86,57 +206,10 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
   try {
     std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
                                std::filesystem::copy_options::overwrite_existing);
-    summary["scenario"] = sc.name;
-    summary["speed_m_s"] = sc.speed_m_s;
-    summary["load_kg"] = sc.load_kg;
-    summary["load_placement"] = sc.load_placement;
-    summary["grade_pct"] = sc.grade_pct;
-    summary["terrain"] = sc.terrain;
-    summary["model"] = sc.model;
-    summary["body_mass_kg"] = setup->body_mass_kg;
-    summary["stature_m"] = setup->avatar->model().body().stature_m;
-    summary["free_dofs"] = setup->problem.free_dofs.size();
-    summary["intervals"] = sc.intervals;
-    summary["half_stride"] = sc.half_stride;
-    summary["residual_actuators"] = sc.residual_actuators;
-
-    engine::CollocationOptions options = gaitSolverOptions(sc);
-    if (!o.quiet) {
-      err << "dhsim gait: " << setup->problem.free_dofs.size() << " free DOFs, " << sc.intervals
-          << " Hermite-Simpson intervals over " << (sc.half_stride ? "half a" : "a whole")
-          << " stride, " << sc.speed_m_s << " m/s, " << sc.load_kg << " kg load, grade "
-          << sc.grade_pct << "%, terrain " << sc.terrain << "\n";
-      options.ipopt.progress = [&err](int iteration, double objective, double infeasibility) {
-        char line[128];
-        std::snprintf(line, sizeof line,
-                      "gait: iteration %4d  objective %12.6g  infeasibility %9.3e\n", iteration,
-                      objective, infeasibility);
-        err << line << std::flush;
-        return true;
-      };
-    }
-    const GaitSolve solve = solveGait(*setup, options, [&](const std::string& stage) {
-      if (o.quiet) return;
-      if (stage == "sagittal guess")
-        err << "dhsim gait: the sagittal model first, for the initial guess\n";
-      else if (stage == "arms-held guess")
-        err << "dhsim gait: the gait with the arms held first, for the initial guess\n";
-      else
-        err << "dhsim gait: the gait\n";
-    });
+    describeRun(summary, *setup);
+    const GaitSolve solve = solveWithProgress(*setup, o.quiet, err);
     const engine::OcpSolution& solution = solve.solution;
-    summary["guess"] = solve.guess;
-    if (solve.guess_iterations > 0) {
-      summary["guess_solve"] = {{"ipopt_status", solve.guess_status},
-                                {"iterations", solve.guess_iterations},
-                                {"solve_time_s", solve.guess_s}};
-    }
-    summary["ipopt_status"] = solution.status;
-    summary["iterations"] = solution.iterations;
-    summary["solve_time_s"] = solution.wall_s;
-    summary["objective"] = solution.objective;
-    summary["goals"] = solution.goals;
-    summary["max_constraint_violation"] = solution.max_constraint_violation;
+    recordSolve(summary, solve);
     if (!solution.success) {
       summary["status"] = "failed";
       summary["message"] = solution.message;
@@ -146,43 +219,7 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
       return 1;
     }
     summary["status"] = "solved";
-
-    const engine::Trajectory stride = wholeStride(*setup, solution.trajectory);
-    const engine::Trajectory reactions = groundReactions(*setup, stride);
-    const GaitMeasures measures = measureGait(*setup, stride, reactions);
-    summary.update(gaitMeasuresJson(measures));
-    const auto angular = engine::angularColumns(setup->avatar->model());
-    engine::writeSto(stride, folder.path("solution.sto"), angular, "gait solution",
-                     {{"speed_m_s", std::to_string(sc.speed_m_s)}});
-    engine::writeSto(reactions, folder.path("grf.sto"), angular, "gait ground reactions");
-    engine::writeSto(metabolicRate(*setup->avatar, setup->problem, stride),
-                     folder.path("metabolic.sto"), angular, "gait metabolic rate");
-    if (!o.quiet) err << "dhsim gait: replaying three strides in the forward simulator\n";
-    GaitVerificationOptions replay;
-    replay.strides = sc.verification_strides;
-    replay.feedback_frequency_hz = sc.verification_frequency_hz;
-    replay.feedback_damping_ratio = sc.verification_damping_ratio;
-    double reported_s = 0.0;
-    if (!o.quiet) {
-      replay.progress = [&](double t) {
-        if (t < reported_s + 0.25 * stride.duration_s()) return;
-        reported_s = t;
-        char line[96];
-        std::snprintf(line, sizeof line, "gait replay: t = %.3f s of %.3f s\n", t,
-                      replay.strides * stride.duration_s());
-        err << line << std::flush;
-      };
-    }
-    const GaitVerification verification = verifyGait(*setup, stride, replay);
-    summary["verification"] = gaitVerificationJson(verification);
-
-    folder.writeJson("verification.json", gaitVerificationJson(verification));
-    engine::exportMotionGlb(*setup->avatar,
-                            fullPostures(*setup, repeatedStrides(stride, sc.verification_strides)),
-                            folder.path("motion.glb"));
-    writeGaitPlots(folder, "", *setup, stride, reactions);
-    folder.writeJson("summary.json", summary);
-    folder.commit();
+    writeSolvedGait(folder, *setup, solution, o.quiet, summary, err);
     out << summary.dump(2) << "\n";
     return 0;
   } catch (const std::exception& e) {
