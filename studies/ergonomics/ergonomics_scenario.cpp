@@ -19,6 +19,174 @@ std::vector<std::string> readNames(const Reader& r, const YAML::Node& node,
   return out;
 }
 
+/// seat: the seated posture's hip point (ground, m) and joint angles (deg).
+void readSeat(const Reader& r, const YAML::Node& seat, SeatSpec& out) {
+  r.checkKeys(seat, "seat",
+              {"hip_point", "pelvis_tilt", "hip_flexion", "knee_flexion", "ankle_dorsiflexion"});
+  if (seat["hip_point"]) out.hip_point_G_m = r.vector3(seat["hip_point"], "seat.hip_point");
+  if (seat["pelvis_tilt"]) out.pelvis_tilt_deg = r.number(seat["pelvis_tilt"], "seat.pelvis_tilt");
+  if (seat["hip_flexion"]) out.hip_flexion_deg = r.number(seat["hip_flexion"], "seat.hip_flexion");
+  if (seat["knee_flexion"])
+    out.knee_flexion_deg = r.number(seat["knee_flexion"], "seat.knee_flexion");
+  if (seat["ankle_dorsiflexion"])
+    out.ankle_dorsiflexion_deg = r.number(seat["ankle_dorsiflexion"], "seat.ankle_dorsiflexion");
+}
+
+/// locked: DOF -> value added to the neutral (deg, or m for a prismatic DOF).
+std::map<std::string, double> readLocked(const Reader& r, const YAML::Node& locked) {
+  if (!locked.IsMap()) r.fail("locked", "expected a mapping DOF: value");
+  std::map<std::string, double> out;
+  for (const auto& item : locked) {
+    const std::string dof = r.key(item.first, "locked");
+    out[dof] = r.number(item.second, "locked." + dof, false, "locked.*");
+  }
+  return out;
+}
+
+/// targets: each a point and its target position (ground, m).
+std::vector<engine::PostureTarget> readTargets(const Reader& r, const YAML::Node& targets) {
+  if (!targets.IsSequence()) r.fail("targets", "expected a list");
+  std::vector<engine::PostureTarget> out;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const std::string f = Reader::index("targets", i);
+    r.checkKeys(targets[i], f, {"point", "position"});
+    out.push_back({r.text(r.child(targets[i], f, "point", true), f + ".point"),
+                   r.vector3(r.child(targets[i], f, "position", true), f + ".position")});
+  }
+  return out;
+}
+
+/// directions: each an axis of a point's frame, the ground direction it must take and the
+/// largest angle from it (deg in the file, rad here).
+std::vector<engine::DirectionTarget> readDirections(const Reader& r, const YAML::Node& dirs) {
+  if (!dirs.IsSequence()) r.fail("directions", "expected a list");
+  std::vector<engine::DirectionTarget> out;
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    const std::string f = Reader::index("directions", i);
+    r.checkKeys(dirs[i], f, {"point", "axis", "direction", "tolerance"});
+    engine::DirectionTarget d;
+    d.point = r.text(r.child(dirs[i], f, "point", true), f + ".point");
+    d.axis_F = r.vector3(r.child(dirs[i], f, "axis", true), f + ".axis");
+    d.direction_G = r.vector3(r.child(dirs[i], f, "direction", true), f + ".direction");
+    if (dirs[i]["tolerance"])
+      d.tolerance_rad = r.positive(dirs[i]["tolerance"], f + ".tolerance") * kDegToRad;
+    out.push_back(d);
+  }
+  return out;
+}
+
+/// The objective: one named measure, or weights of the four (those not given 0).
+void readObjective(const Reader& r, const YAML::Node& root, engine::MeasureWeights& out) {
+  if (root["measure"] && root["weights"]) r.fail("weights", "give either measure or weights");
+  if (root["measure"]) {
+    try {
+      out = measureWeights(r.text(root["measure"], "measure"), "measure");
+    } catch (const std::invalid_argument& e) {
+      r.fail("measure", e.what());
+    }
+  }
+  if (YAML::Node w = root["weights"]) {
+    r.checkKeys(w, "weights", {"discomfort", "displacement", "effort", "potential"});
+    out = {0.0, 0.0, 0.0, 0.0};
+    if (w["displacement"]) out.displacement = r.number(w["displacement"], "weights.displacement");
+    if (w["discomfort"]) out.discomfort = r.number(w["discomfort"], "weights.discomfort");
+    if (w["effort"]) out.effort = r.number(w["effort"], "weights.effort");
+    if (w["potential"]) out.potential = r.number(w["potential"], "weights.potential");
+  }
+}
+
+/// floor: its height (ground, m) and the points kept above it.
+void readFloor(const Reader& r, const YAML::Node& floor, ErgonomicsScenario& sc) {
+  r.checkKeys(floor, "floor", {"z", "points"});
+  if (floor["z"]) sc.floor_z_m = r.number(floor["z"], "floor.z");
+  if (floor["points"]) sc.above_floor = readNames(r, floor["points"], "floor.points");
+}
+
+/// obstacles: boxes (ground, m), each with the points kept out of it.
+std::vector<engine::ObstacleBox> readObstacles(const Reader& r, const YAML::Node& obstacles) {
+  if (!obstacles.IsSequence()) r.fail("obstacles", "expected a list");
+  std::vector<engine::ObstacleBox> out;
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    const std::string f = Reader::index("obstacles", i);
+    r.checkKeys(obstacles[i], f, {"name", "lower", "upper", "points"});
+    engine::ObstacleBox b;
+    b.name = obstacles[i]["name"] ? r.text(obstacles[i]["name"], f + ".name") : f;
+    b.lower_G_m = r.vector3(r.child(obstacles[i], f, "lower", true), f + ".lower");
+    b.upper_G_m = r.vector3(r.child(obstacles[i], f, "upper", true), f + ".upper");
+    if (!((b.upper_G_m - b.lower_G_m).array() > 0.0).all())
+      r.fail(f, "empty or inverted box: every lower corner coordinate must be below upper");
+    b.points = readNames(r, r.child(obstacles[i], f, "points", true), f + ".points");
+    out.push_back(b);
+  }
+  return out;
+}
+
+/// reach.resolution into `spec`, refusing more than kMaxZonePoints grid points and a box (already
+/// read) that is empty or inverted along an axis of more than one point.
+void readReachGrid(const Reader& r, const YAML::Node& reach, ReachSpec& spec) {
+  const YAML::Node res = r.child(reach, "reach", "resolution", true);
+  if (!res.IsSequence() || res.size() != 3) r.fail("reach.resolution", "expected [nx, ny, nz]");
+  for (int a = 0; a < 3; ++a) {
+    spec.resolution[a] = r.integer(res[a], Reader::index("reach.resolution", a));
+  }
+  const long points =
+      static_cast<long>(spec.resolution[0]) * spec.resolution[1] * spec.resolution[2];
+  if (points > kMaxZonePoints)
+    r.fail("reach.resolution", "makes " + std::to_string(points) + " grid points, more than " +
+                                   std::to_string(kMaxZonePoints));
+  for (int a = 0; a < 3; ++a) {
+    const bool flat = spec.resolution[a] == 1;
+    if (!(spec.upper_G_m[a] > spec.lower_G_m[a]) &&
+        !(flat && spec.upper_G_m[a] == spec.lower_G_m[a]))
+      r.fail("reach", "empty or inverted box along axis " + std::string(1, "xyz"[a]) + ": lower " +
+                          Reader::format(spec.lower_G_m[a]) + ", upper " +
+                          Reader::format(spec.upper_G_m[a]));
+  }
+}
+
+/// reach: the end-effector, the grid's box (ground, m) and resolution, the measures graded and
+/// the worker processes.
+ReachSpec readReach(const Reader& r, const YAML::Node& reach) {
+  r.checkKeys(reach, "reach", {"point", "lower", "upper", "resolution", "measures", "threads"});
+  ReachSpec spec;
+  spec.point = r.text(r.child(reach, "reach", "point", true), "reach.point");
+  spec.lower_G_m = r.vector3(r.child(reach, "reach", "lower", true), "reach.lower");
+  spec.upper_G_m = r.vector3(r.child(reach, "reach", "upper", true), "reach.upper");
+  readReachGrid(r, reach, spec);
+  if (reach["measures"]) {
+    spec.measures = readNames(r, reach["measures"], "reach.measures");
+    for (size_t i = 0; i < spec.measures.size(); ++i) {
+      try {
+        measureWeights(spec.measures[i], "reach.measures");
+      } catch (const std::invalid_argument& e) {
+        r.fail(Reader::index("reach.measures", i), e.what());
+      }
+    }
+  }
+  if (reach["threads"]) {
+    spec.threads = r.integer(reach["threads"], "reach.threads");
+  }
+  return spec;
+}
+
+/// grasp: the contacts (a point and the object's force on the hand, ground, N) and the share of
+/// strength (%) above which a joint is flagged.
+GraspSpec readGrasp(const Reader& r, const YAML::Node& grasp) {
+  r.checkKeys(grasp, "grasp", {"contacts", "threshold"});
+  GraspSpec spec;
+  const YAML::Node contacts = r.child(grasp, "grasp", "contacts", true);
+  if (!contacts.IsSequence() || contacts.size() == 0)
+    r.fail("grasp.contacts", "expected a non-empty list");
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    const std::string f = Reader::index("grasp.contacts", i);
+    r.checkKeys(contacts[i], f, {"point", "force"});
+    spec.contacts.push_back({r.text(r.child(contacts[i], f, "point", true), f + ".point"),
+                             r.vector3(r.child(contacts[i], f, "force", true), f + ".force")});
+  }
+  if (grasp["threshold"]) spec.threshold_pct = r.positive(grasp["threshold"], "grasp.threshold");
+  return spec;
+}
+
 }  // namespace
 
 const models::FieldRanges& ergonomicsScenarioRanges() {
@@ -75,141 +243,15 @@ ErgonomicsScenario loadErgonomicsScenario(const std::string& path_or_name) {
       root["name"] ? r.text(root["name"], "name") : std::filesystem::path(path).stem().string();
   sc.avatar = readAvatarChoice(path, root["avatar"]);
   if (root["seated"]) sc.seated = r.boolean(root["seated"], "seated");
-  if (YAML::Node seat = root["seat"]) {
-    r.checkKeys(seat, "seat",
-                {"hip_point", "pelvis_tilt", "hip_flexion", "knee_flexion", "ankle_dorsiflexion"});
-    if (seat["hip_point"]) sc.seat.hip_point_G_m = r.vector3(seat["hip_point"], "seat.hip_point");
-    if (seat["pelvis_tilt"])
-      sc.seat.pelvis_tilt_deg = r.number(seat["pelvis_tilt"], "seat.pelvis_tilt");
-    if (seat["hip_flexion"])
-      sc.seat.hip_flexion_deg = r.number(seat["hip_flexion"], "seat.hip_flexion");
-    if (seat["knee_flexion"])
-      sc.seat.knee_flexion_deg = r.number(seat["knee_flexion"], "seat.knee_flexion");
-    if (seat["ankle_dorsiflexion"])
-      sc.seat.ankle_dorsiflexion_deg =
-          r.number(seat["ankle_dorsiflexion"], "seat.ankle_dorsiflexion");
-  }
-  if (YAML::Node locked = root["locked"]) {
-    if (!locked.IsMap()) r.fail("locked", "expected a mapping DOF: value");
-    for (const auto& item : locked) {
-      const std::string dof = r.key(item.first, "locked");
-      sc.locked[dof] = r.number(item.second, "locked." + dof, false, "locked.*");
-    }
-  }
-  if (YAML::Node targets = root["targets"]) {
-    if (!targets.IsSequence()) r.fail("targets", "expected a list");
-    for (size_t i = 0; i < targets.size(); ++i) {
-      const std::string f = Reader::index("targets", i);
-      r.checkKeys(targets[i], f, {"point", "position"});
-      sc.targets.push_back({r.text(r.child(targets[i], f, "point", true), f + ".point"),
-                            r.vector3(r.child(targets[i], f, "position", true), f + ".position")});
-    }
-  }
-  if (YAML::Node dirs = root["directions"]) {
-    if (!dirs.IsSequence()) r.fail("directions", "expected a list");
-    for (size_t i = 0; i < dirs.size(); ++i) {
-      const std::string f = Reader::index("directions", i);
-      r.checkKeys(dirs[i], f, {"point", "axis", "direction", "tolerance"});
-      engine::DirectionTarget d;
-      d.point = r.text(r.child(dirs[i], f, "point", true), f + ".point");
-      d.axis_F = r.vector3(r.child(dirs[i], f, "axis", true), f + ".axis");
-      d.direction_G = r.vector3(r.child(dirs[i], f, "direction", true), f + ".direction");
-      if (dirs[i]["tolerance"])
-        d.tolerance_rad = r.positive(dirs[i]["tolerance"], f + ".tolerance") * kDegToRad;
-      sc.directions.push_back(d);
-    }
-  }
-  if (root["measure"] && root["weights"]) r.fail("weights", "give either measure or weights");
-  if (root["measure"]) {
-    try {
-      sc.weights = measureWeights(r.text(root["measure"], "measure"), "measure");
-    } catch (const std::invalid_argument& e) {
-      r.fail("measure", e.what());
-    }
-  }
-  if (YAML::Node w = root["weights"]) {
-    r.checkKeys(w, "weights", {"discomfort", "displacement", "effort", "potential"});
-    sc.weights = {0.0, 0.0, 0.0, 0.0};
-    if (w["displacement"])
-      sc.weights.displacement = r.number(w["displacement"], "weights.displacement");
-    if (w["discomfort"]) sc.weights.discomfort = r.number(w["discomfort"], "weights.discomfort");
-    if (w["effort"]) sc.weights.effort = r.number(w["effort"], "weights.effort");
-    if (w["potential"]) sc.weights.potential = r.number(w["potential"], "weights.potential");
-  }
-  if (YAML::Node floor = root["floor"]) {
-    r.checkKeys(floor, "floor", {"z", "points"});
-    if (floor["z"]) sc.floor_z_m = r.number(floor["z"], "floor.z");
-    if (floor["points"]) sc.above_floor = readNames(r, floor["points"], "floor.points");
-  }
-  if (YAML::Node obstacles = root["obstacles"]) {
-    if (!obstacles.IsSequence()) r.fail("obstacles", "expected a list");
-    for (size_t i = 0; i < obstacles.size(); ++i) {
-      const std::string f = Reader::index("obstacles", i);
-      r.checkKeys(obstacles[i], f, {"name", "lower", "upper", "points"});
-      engine::ObstacleBox b;
-      b.name = obstacles[i]["name"] ? r.text(obstacles[i]["name"], f + ".name") : f;
-      b.lower_G_m = r.vector3(r.child(obstacles[i], f, "lower", true), f + ".lower");
-      b.upper_G_m = r.vector3(r.child(obstacles[i], f, "upper", true), f + ".upper");
-      if (!((b.upper_G_m - b.lower_G_m).array() > 0.0).all())
-        r.fail(f, "empty or inverted box: every lower corner coordinate must be below upper");
-      b.points = readNames(r, r.child(obstacles[i], f, "points", true), f + ".points");
-      sc.obstacles.push_back(b);
-    }
-  }
-  if (YAML::Node reach = root["reach"]) {
-    r.checkKeys(reach, "reach", {"point", "lower", "upper", "resolution", "measures", "threads"});
-    ReachSpec spec;
-    spec.point = r.text(r.child(reach, "reach", "point", true), "reach.point");
-    spec.lower_G_m = r.vector3(r.child(reach, "reach", "lower", true), "reach.lower");
-    spec.upper_G_m = r.vector3(r.child(reach, "reach", "upper", true), "reach.upper");
-    const YAML::Node res = r.child(reach, "reach", "resolution", true);
-    if (!res.IsSequence() || res.size() != 3) r.fail("reach.resolution", "expected [nx, ny, nz]");
-    for (int a = 0; a < 3; ++a) {
-      spec.resolution[a] = r.integer(res[a], Reader::index("reach.resolution", a));
-    }
-    const long points =
-        static_cast<long>(spec.resolution[0]) * spec.resolution[1] * spec.resolution[2];
-    if (points > kMaxZonePoints)
-      r.fail("reach.resolution", "makes " + std::to_string(points) + " grid points, more than " +
-                                     std::to_string(kMaxZonePoints));
-    for (int a = 0; a < 3; ++a) {
-      const bool flat = spec.resolution[a] == 1;
-      if (!(spec.upper_G_m[a] > spec.lower_G_m[a]) &&
-          !(flat && spec.upper_G_m[a] == spec.lower_G_m[a]))
-        r.fail("reach", "empty or inverted box along axis " + std::string(1, "xyz"[a]) +
-                            ": lower " + Reader::format(spec.lower_G_m[a]) + ", upper " +
-                            Reader::format(spec.upper_G_m[a]));
-    }
-    if (reach["measures"]) {
-      spec.measures = readNames(r, reach["measures"], "reach.measures");
-      for (size_t i = 0; i < spec.measures.size(); ++i) {
-        try {
-          measureWeights(spec.measures[i], "reach.measures");
-        } catch (const std::invalid_argument& e) {
-          r.fail(Reader::index("reach.measures", i), e.what());
-        }
-      }
-    }
-    if (reach["threads"]) {
-      spec.threads = r.integer(reach["threads"], "reach.threads");
-    }
-    sc.reach = spec;
-  }
-  if (YAML::Node grasp = root["grasp"]) {
-    r.checkKeys(grasp, "grasp", {"contacts", "threshold"});
-    GraspSpec spec;
-    const YAML::Node contacts = r.child(grasp, "grasp", "contacts", true);
-    if (!contacts.IsSequence() || contacts.size() == 0)
-      r.fail("grasp.contacts", "expected a non-empty list");
-    for (size_t i = 0; i < contacts.size(); ++i) {
-      const std::string f = Reader::index("grasp.contacts", i);
-      r.checkKeys(contacts[i], f, {"point", "force"});
-      spec.contacts.push_back({r.text(r.child(contacts[i], f, "point", true), f + ".point"),
-                               r.vector3(r.child(contacts[i], f, "force", true), f + ".force")});
-    }
-    if (grasp["threshold"]) spec.threshold_pct = r.positive(grasp["threshold"], "grasp.threshold");
-    sc.grasp = spec;
-  }
+  if (YAML::Node seat = root["seat"]) readSeat(r, seat, sc.seat);
+  if (YAML::Node locked = root["locked"]) sc.locked = readLocked(r, locked);
+  if (YAML::Node targets = root["targets"]) sc.targets = readTargets(r, targets);
+  if (YAML::Node dirs = root["directions"]) sc.directions = readDirections(r, dirs);
+  readObjective(r, root, sc.weights);
+  if (YAML::Node floor = root["floor"]) readFloor(r, floor, sc);
+  if (YAML::Node obstacles = root["obstacles"]) sc.obstacles = readObstacles(r, obstacles);
+  if (YAML::Node reach = root["reach"]) sc.reach = readReach(r, reach);
+  if (YAML::Node grasp = root["grasp"]) sc.grasp = readGrasp(r, grasp);
   return sc;
 }
 
