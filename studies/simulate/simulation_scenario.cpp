@@ -5,73 +5,43 @@
 #include <sstream>
 
 #include "models/yaml_reader.h"
+#include "studies/common/scenario_fields.h"
 
 namespace dhsim::studies {
 namespace {
 
 using Reader = models::YamlReader<ScenarioError>;
 
-/// The optional fields of one mapping of the scenario: a setter leaves its default when the key is
-/// absent and names "section.key" in any error.
-class Section {
- public:
-  Section(const Reader& reader, YAML::Node node, std::string name)
-      : r_(reader), node_(std::move(node)), name_(std::move(name)) {}
-
-  YAML::Node get(const char* key) const { return r_.child(node_, name_, key, false); }
-  std::string field(const char* key) const { return name_ + "." + key; }
-
-  void positive(const char* key, double& out) const {
-    if (YAML::Node n = get(key)) out = r_.positive(n, field(key));
-  }
-  void nonNegative(const char* key, double& out) const {
-    if (YAML::Node n = get(key)) {
-      out = r_.number(n, field(key));
-      if (out < 0.0) r_.fail(field(key), "must not be negative");
-    }
-  }
-  void number(const char* key, double& out) const {
-    if (YAML::Node n = get(key)) out = r_.number(n, field(key));
-  }
-  void flag(const char* key, bool& out) const {
-    if (YAML::Node n = get(key)) out = r_.boolean(n, field(key));
-  }
-
- private:
-  const Reader& r_;
-  YAML::Node node_;
-  std::string name_;
-};
-
+/// contact: which spheres touch the ground and the smooth Hunt-Crossley contact's parameters.
 void readContact(const Reader& r, const YAML::Node& node, engine::ContactOptions& c) {
-  r.checkKeys(node, "contact",
-              {"feet", "hands", "knees", "elbows", "sphere_radius", "stiffness", "dissipation",
-               "static_friction", "dynamic_friction", "viscous_friction", "transition_velocity"});
-  const Section section(r, node, "contact");
-  section.flag("feet", c.feet);
-  section.flag("hands", c.hands);
-  section.flag("knees", c.knees);
-  section.flag("elbows", c.elbows);
-  section.positive("sphere_radius", c.sphere_radius_m);
-  section.positive("stiffness", c.stiffness_N_m2);
-  section.nonNegative("dissipation", c.dissipation_s_m);
-  section.nonNegative("static_friction", c.static_friction);
-  section.nonNegative("dynamic_friction", c.dynamic_friction);
-  section.nonNegative("viscous_friction", c.viscous_friction);
-  section.positive("transition_velocity", c.transition_velocity_m_s);
+  const ScenarioFields contact(
+      r, node, "contact",
+      {"feet", "hands", "knees", "elbows", "sphere_radius", "stiffness", "dissipation",
+       "static_friction", "dynamic_friction", "viscous_friction", "transition_velocity"});
+  contact.flag("feet", c.feet);
+  contact.flag("hands", c.hands);
+  contact.flag("knees", c.knees);
+  contact.flag("elbows", c.elbows);
+  contact.positive("sphere_radius", c.sphere_radius_m);
+  contact.positive("stiffness", c.stiffness_N_m2);
+  contact.nonNegative("dissipation", c.dissipation_s_m);
+  contact.nonNegative("static_friction", c.static_friction);
+  contact.nonNegative("dynamic_friction", c.dynamic_friction);
+  contact.nonNegative("viscous_friction", c.viscous_friction);
+  contact.positive("transition_velocity", c.transition_velocity_m_s);
 }
 
+/// passive: the joints' stops, passive damping and stiffness.
 void readPassive(const Reader& r, const YAML::Node& node, engine::PassiveJointOptions& p) {
-  r.checkKeys(node, "passive",
-              {"enabled", "stop_frequency", "stop_width", "damping_frequency", "damping_ratio",
-               "stiffness"});
-  const Section section(r, node, "passive");
-  section.flag("enabled", p.enabled);
-  section.flag("stiffness", p.stiffness);
-  section.positive("stop_frequency", p.stop_frequency_hz);
-  section.positive("stop_width", p.stop_width_rad);
-  section.positive("damping_frequency", p.damping_frequency_hz);
-  section.nonNegative("damping_ratio", p.damping_ratio);
+  const ScenarioFields passive(r, node, "passive",
+                               {"enabled", "stop_frequency", "stop_width", "damping_frequency",
+                                "damping_ratio", "stiffness"});
+  passive.flag("enabled", p.enabled);
+  passive.flag("stiffness", p.stiffness);
+  passive.positive("stop_frequency", p.stop_frequency_hz);
+  passive.positive("stop_width", p.stop_width_rad);
+  passive.positive("damping_frequency", p.damping_frequency_hz);
+  passive.nonNegative("damping_ratio", p.damping_ratio);
 }
 
 std::map<std::string, double> readValues(const Reader& r, const YAML::Node& node,
@@ -83,6 +53,169 @@ std::map<std::string, double> readValues(const Reader& r, const YAML::Node& node
     out[dof] = r.number(item.second, field + "." + dof, false, field + ".*");
   }
   return out;
+}
+
+/// equipment: rigid items, each a mass (kg) on a segment with its centre of mass at a point plus
+/// an offset (ground axes, m) and the edges of its uniform box (m).
+std::vector<EquipmentSpec> readEquipment(const Reader& r, const YAML::Node& eq) {
+  if (!eq.IsSequence()) r.fail("equipment", "expected a list");
+  std::vector<EquipmentSpec> out;
+  for (size_t i = 0; i < eq.size(); ++i) {
+    const std::string field = Reader::index("equipment", i);
+    r.checkKeys(eq[i], field, {"name", "segment", "mass", "point", "offset", "size"});
+    EquipmentSpec e;
+    e.name = r.text(r.child(eq[i], field, "name", true), field + ".name");
+    e.segment = r.text(r.child(eq[i], field, "segment", true), field + ".segment");
+    e.mass_kg = r.positive(r.child(eq[i], field, "mass", true), field + ".mass");
+    e.point = r.text(r.child(eq[i], field, "point", true), field + ".point");
+    if (YAML::Node o = r.child(eq[i], field, "offset", false))
+      e.offset_m = r.vector3(o, field + ".offset");
+    if (YAML::Node s = r.child(eq[i], field, "size", false)) {
+      e.size_m = r.vector3(s, field + ".size");
+      if ((e.size_m.array() < 0.0).any()) r.fail(field + ".size", "must not be negative");
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+/// The times (s, increasing) of a time-varying load into `load.time_s`.
+void readLoadTimes(const Reader& r, const YAML::Node& time, const std::string& field,
+                   LoadSpec& load) {
+  if (!time.IsSequence() || time.size() == 0)
+    r.fail(field + ".time", "expected a non-empty list of times, s");
+  for (size_t k = 0; k < time.size(); ++k) {
+    const double t = r.number(time[k], Reader::index(field + ".time", k));
+    if (k > 0 && t <= load.time_s.back())
+      r.fail(Reader::index(field + ".time", k), "times must increase");
+    load.time_s.push_back(t);
+  }
+}
+
+/// One [x, y, z] (ground axes) per time of a time-varying load (`name`: force or moment), or
+/// zeros when `node` is absent.
+void readLoadSeries(const Reader& r, const YAML::Node& node, const std::string& field,
+                    const std::string& name, size_t times, std::vector<Eigen::Vector3d>& out) {
+  if (!node) {
+    out.assign(times, Eigen::Vector3d::Zero());
+    return;
+  }
+  if (!node.IsSequence() || node.size() != times) {
+    r.fail(field + "." + name, "expected one [x, y, z] per time (" + std::to_string(times) + ")");
+  }
+  for (size_t k = 0; k < node.size(); ++k)
+    out.push_back(r.vector3(node[k], Reader::index(field + "." + name, k)));
+}
+
+/// One load (`field`: "loads[i]"): a force (N) and a moment (N m) at a point, ground axes,
+/// constant or sampled at times.
+LoadSpec readLoad(const Reader& r, const YAML::Node& node, const std::string& field) {
+  r.checkKeys(node, field, {"point", "time", "force", "moment"});
+  LoadSpec load;
+  load.point = r.text(r.child(node, field, "point", true), field + ".point");
+  const YAML::Node time = r.child(node, field, "time", false);
+  const YAML::Node force = r.child(node, field, "force", false);
+  const YAML::Node moment = r.child(node, field, "moment", false);
+  if (!force && !moment) r.fail(field, "needs a force or a moment");
+  if (!time) {
+    load.force_G_N.push_back(force ? r.vector3(force, field + ".force") : Eigen::Vector3d::Zero());
+    load.moment_G_Nm.push_back(moment ? r.vector3(moment, field + ".moment")
+                                      : Eigen::Vector3d::Zero());
+  } else {
+    readLoadTimes(r, time, field, load);
+    readLoadSeries(r, force, field, "force", load.time_s.size(), load.force_G_N);
+    readLoadSeries(r, moment, field, "moment", load.time_s.size(), load.moment_G_Nm);
+  }
+  return load;
+}
+
+std::vector<LoadSpec> readLoads(const Reader& r, const YAML::Node& loads) {
+  if (!loads.IsSequence()) r.fail("loads", "expected a list");
+  std::vector<LoadSpec> out;
+  for (size_t i = 0; i < loads.size(); ++i)
+    out.push_back(readLoad(r, loads[i], Reader::index("loads", i)));
+  return out;
+}
+
+/// initial: the pelvis' height offset (m), the posture and speeds (file units: deg or m, deg/s
+/// or m/s) and whether the posture may lie beyond the joint limits.
+void readInitial(const Reader& r, const YAML::Node& init, SimulationScenario& sc) {
+  r.checkKeys(init, "initial", {"height_offset", "posture", "speeds", "beyond_limits"});
+  if (YAML::Node b = r.child(init, "initial", "beyond_limits", false))
+    sc.beyond_limits = r.boolean(b, "initial.beyond_limits");
+  if (YAML::Node h = r.child(init, "initial", "height_offset", false))
+    sc.height_offset_m = r.number(h, "initial.height_offset");
+  if (YAML::Node p = r.child(init, "initial", "posture", false))
+    sc.posture = readValues(r, p, "initial.posture");
+  if (YAML::Node s = r.child(init, "initial", "speeds", false))
+    sc.speeds = readValues(r, s, "initial.speeds");
+}
+
+/// controller: its type, its .sto file (relative to the scenario at `path`; needed by
+/// torque_playback and tracking) and the PD's frequency (Hz), damping ratio and support gain.
+void readController(const Reader& r, const YAML::Node& c, const std::string& path,
+                    ControllerSpec& spec) {
+  const ScenarioFields controller(r, c, "controller",
+                                  {"type", "file", "frequency", "damping_ratio", "support_gain"});
+  spec.type = r.text(controller.get("type", true), "controller.type");
+  if (spec.type != "none" && spec.type != "posture_hold" && spec.type != "torque_playback" &&
+      spec.type != "tracking") {
+    r.fail("controller.type",
+           "'" + spec.type + "': expected none, posture_hold, torque_playback or tracking");
+  }
+  if (YAML::Node f = controller.get("file")) {
+    spec.file = r.text(f, "controller.file");
+    const std::filesystem::path p(spec.file);
+    if (p.is_relative()) spec.file = (std::filesystem::path(path).parent_path() / p).string();
+  }
+  if ((spec.type == "torque_playback" || spec.type == "tracking") && spec.file.empty()) {
+    r.fail("controller.file", "missing field (" + spec.type + " needs a .sto file)");
+  }
+  controller.positive("frequency", spec.frequency_hz);
+  controller.positive("damping_ratio", spec.damping_ratio);
+  controller.nonNegative("support_gain", spec.support_gain);
+}
+
+/// simulation: duration (s), integrator and its accuracy and steps (s), report interval (s) and
+/// the ends of a run (fall height, m; saturation time, s).
+void readSimulation(const Reader& r, const YAML::Node& node, engine::SimulationOptions& o) {
+  const ScenarioFields simulation(r, node, "simulation",
+                                  {"duration", "integrator", "accuracy", "fixed_step", "max_step",
+                                   "report_interval", "fall_height", "saturation_limit"});
+  simulation.positive("duration", o.duration_s);
+  if (YAML::Node n = simulation.get("integrator")) {
+    try {
+      o.integrator = engine::parseIntegratorKind(r.text(n, simulation.field("integrator")),
+                                                 simulation.field("integrator"));
+    } catch (const std::invalid_argument& e) {
+      r.fail(simulation.field("integrator"), e.what());
+    }
+  }
+  simulation.positive("accuracy", o.accuracy);
+  simulation.positive("fixed_step", o.fixed_step_s);
+  simulation.positive("max_step", o.max_step_s);
+  simulation.positive("report_interval", o.report_interval_s);
+  simulation.number("fall_height", o.fall_height_m);
+  simulation.positive("saturation_limit", o.saturation_limit_s);
+}
+
+/// Refuses a run that would report more than kMaxReportedStates states or take more than
+/// kMaxFixedSteps fixed steps, before it starts.
+void checkRunSize(const Reader& r, const engine::SimulationOptions& o) {
+  const double reports = o.duration_s / o.report_interval_s;
+  if (reports > kMaxReportedStates) {
+    r.fail("simulation.report_interval",
+           "= " + Reader::format(o.report_interval_s) + " s over duration " +
+               Reader::format(o.duration_s) + " s makes " + Reader::format(reports) +
+               " reported states, more than " + Reader::format(kMaxReportedStates));
+  }
+  const double steps = o.duration_s / o.fixed_step_s;
+  if (o.integrator == engine::IntegratorKind::SemiExplicitEuler && steps > kMaxFixedSteps) {
+    r.fail("simulation.fixed_step", "= " + Reader::format(o.fixed_step_s) + " s over duration " +
+                                        Reader::format(o.duration_s) + " s makes " +
+                                        Reader::format(steps) + " steps, more than " +
+                                        Reader::format(kMaxFixedSteps));
+  }
 }
 
 }  // namespace
@@ -158,143 +291,15 @@ SimulationScenario loadScenario(const std::string& path_or_name) {
   sc.name =
       root["name"] ? r.text(root["name"], "name") : std::filesystem::path(path).stem().string();
   sc.avatar = readAvatarChoice(path, root["avatar"]);
-
-  if (YAML::Node eq = r.child(root, "", "equipment", false)) {
-    if (!eq.IsSequence()) r.fail("equipment", "expected a list");
-    for (size_t i = 0; i < eq.size(); ++i) {
-      const std::string field = Reader::index("equipment", i);
-      r.checkKeys(eq[i], field, {"name", "segment", "mass", "point", "offset", "size"});
-      EquipmentSpec e;
-      e.name = r.text(r.child(eq[i], field, "name", true), field + ".name");
-      e.segment = r.text(r.child(eq[i], field, "segment", true), field + ".segment");
-      e.mass_kg = r.positive(r.child(eq[i], field, "mass", true), field + ".mass");
-      e.point = r.text(r.child(eq[i], field, "point", true), field + ".point");
-      if (YAML::Node o = r.child(eq[i], field, "offset", false))
-        e.offset_m = r.vector3(o, field + ".offset");
-      if (YAML::Node s = r.child(eq[i], field, "size", false)) {
-        e.size_m = r.vector3(s, field + ".size");
-        if ((e.size_m.array() < 0.0).any()) r.fail(field + ".size", "must not be negative");
-      }
-      sc.equipment.push_back(e);
-    }
-  }
-  if (YAML::Node loads = r.child(root, "", "loads", false)) {
-    if (!loads.IsSequence()) r.fail("loads", "expected a list");
-    for (size_t i = 0; i < loads.size(); ++i) {
-      const std::string field = Reader::index("loads", i);
-      r.checkKeys(loads[i], field, {"point", "time", "force", "moment"});
-      LoadSpec load;
-      load.point = r.text(r.child(loads[i], field, "point", true), field + ".point");
-      const YAML::Node time = r.child(loads[i], field, "time", false);
-      const YAML::Node force = r.child(loads[i], field, "force", false);
-      const YAML::Node moment = r.child(loads[i], field, "moment", false);
-      if (!force && !moment) r.fail(field, "needs a force or a moment");
-      if (!time) {
-        load.force_G_N.push_back(force ? r.vector3(force, field + ".force")
-                                       : Eigen::Vector3d::Zero());
-        load.moment_G_Nm.push_back(moment ? r.vector3(moment, field + ".moment")
-                                          : Eigen::Vector3d::Zero());
-      } else {
-        if (!time.IsSequence() || time.size() == 0)
-          r.fail(field + ".time", "expected a non-empty list of times, s");
-        for (size_t k = 0; k < time.size(); ++k) {
-          const double t = r.number(time[k], Reader::index(field + ".time", k));
-          if (k > 0 && t <= load.time_s.back())
-            r.fail(Reader::index(field + ".time", k), "times must increase");
-          load.time_s.push_back(t);
-        }
-        auto series = [&](const YAML::Node& node, const std::string& name,
-                          std::vector<Eigen::Vector3d>& out) {
-          if (!node) {
-            out.assign(load.time_s.size(), Eigen::Vector3d::Zero());
-            return;
-          }
-          if (!node.IsSequence() || node.size() != load.time_s.size()) {
-            r.fail(field + "." + name,
-                   "expected one [x, y, z] per time (" + std::to_string(load.time_s.size()) + ")");
-          }
-          for (size_t k = 0; k < node.size(); ++k)
-            out.push_back(r.vector3(node[k], Reader::index(field + "." + name, k)));
-        };
-        series(force, "force", load.force_G_N);
-        series(moment, "moment", load.moment_G_Nm);
-      }
-      sc.loads.push_back(std::move(load));
-    }
-  }
+  if (YAML::Node eq = r.child(root, "", "equipment", false)) sc.equipment = readEquipment(r, eq);
+  if (YAML::Node loads = r.child(root, "", "loads", false)) sc.loads = readLoads(r, loads);
   if (YAML::Node c = r.child(root, "", "contact", false)) readContact(r, c, sc.contact);
   if (YAML::Node p = r.child(root, "", "passive", false)) readPassive(r, p, sc.passive);
-  if (YAML::Node init = r.child(root, "", "initial", false)) {
-    r.checkKeys(init, "initial", {"height_offset", "posture", "speeds", "beyond_limits"});
-    if (YAML::Node b = r.child(init, "initial", "beyond_limits", false))
-      sc.beyond_limits = r.boolean(b, "initial.beyond_limits");
-    if (YAML::Node h = r.child(init, "initial", "height_offset", false))
-      sc.height_offset_m = r.number(h, "initial.height_offset");
-    if (YAML::Node p = r.child(init, "initial", "posture", false))
-      sc.posture = readValues(r, p, "initial.posture");
-    if (YAML::Node s = r.child(init, "initial", "speeds", false))
-      sc.speeds = readValues(r, s, "initial.speeds");
-  }
-  if (YAML::Node c = r.child(root, "", "controller", false)) {
-    r.checkKeys(c, "controller", {"type", "file", "frequency", "damping_ratio", "support_gain"});
-    ControllerSpec& spec = sc.controller;
-    spec.type = r.text(r.child(c, "controller", "type", true), "controller.type");
-    if (spec.type != "none" && spec.type != "posture_hold" && spec.type != "torque_playback" &&
-        spec.type != "tracking") {
-      r.fail("controller.type",
-             "'" + spec.type + "': expected none, posture_hold, torque_playback or tracking");
-    }
-    if (YAML::Node f = r.child(c, "controller", "file", false)) {
-      spec.file = r.text(f, "controller.file");
-      const std::filesystem::path p(spec.file);
-      if (p.is_relative()) spec.file = (std::filesystem::path(path).parent_path() / p).string();
-    }
-    if ((spec.type == "torque_playback" || spec.type == "tracking") && spec.file.empty()) {
-      r.fail("controller.file", "missing field (" + spec.type + " needs a .sto file)");
-    }
-    const Section section(r, c, "controller");
-    section.positive("frequency", spec.frequency_hz);
-    section.positive("damping_ratio", spec.damping_ratio);
-    section.nonNegative("support_gain", spec.support_gain);
-  }
-  if (YAML::Node s = r.child(root, "", "simulation", false)) {
-    r.checkKeys(s, "simulation",
-                {"duration", "integrator", "accuracy", "fixed_step", "max_step", "report_interval",
-                 "fall_height", "saturation_limit"});
-    engine::SimulationOptions& o = sc.simulation;
-    const Section section(r, s, "simulation");
-    section.positive("duration", o.duration_s);
-    if (YAML::Node n = section.get("integrator")) {
-      try {
-        o.integrator = engine::parseIntegratorKind(r.text(n, section.field("integrator")),
-                                                   section.field("integrator"));
-      } catch (const std::invalid_argument& e) {
-        r.fail(section.field("integrator"), e.what());
-      }
-    }
-    section.positive("accuracy", o.accuracy);
-    section.positive("fixed_step", o.fixed_step_s);
-    section.positive("max_step", o.max_step_s);
-    section.positive("report_interval", o.report_interval_s);
-    section.number("fall_height", o.fall_height_m);
-    section.positive("saturation_limit", o.saturation_limit_s);
-  }
-  // The work and memory a run will take, bounded before it starts.
-  const double reports = sc.simulation.duration_s / sc.simulation.report_interval_s;
-  if (reports > kMaxReportedStates) {
-    r.fail("simulation.report_interval",
-           "= " + Reader::format(sc.simulation.report_interval_s) + " s over duration " +
-               Reader::format(sc.simulation.duration_s) + " s makes " + Reader::format(reports) +
-               " reported states, more than " + Reader::format(kMaxReportedStates));
-  }
-  const double steps = sc.simulation.duration_s / sc.simulation.fixed_step_s;
-  if (sc.simulation.integrator == engine::IntegratorKind::SemiExplicitEuler &&
-      steps > kMaxFixedSteps) {
-    r.fail("simulation.fixed_step",
-           "= " + Reader::format(sc.simulation.fixed_step_s) + " s over duration " +
-               Reader::format(sc.simulation.duration_s) + " s makes " + Reader::format(steps) +
-               " steps, more than " + Reader::format(kMaxFixedSteps));
-  }
+  if (YAML::Node init = r.child(root, "", "initial", false)) readInitial(r, init, sc);
+  if (YAML::Node c = r.child(root, "", "controller", false))
+    readController(r, c, path, sc.controller);
+  if (YAML::Node s = r.child(root, "", "simulation", false)) readSimulation(r, s, sc.simulation);
+  checkRunSize(r, sc.simulation);
   return sc;
 }
 
