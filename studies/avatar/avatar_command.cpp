@@ -22,27 +22,15 @@ namespace {
 
 std::optional<models::BodyDimensions> chooseBody(const AvatarCommandOptions& o,
                                                  const models::AvatarDescription& description) {
-  const bool any_body_flag = o.sex || o.percentile || o.stature_m || o.mass_kg;
   if (description.body) {
-    if (any_body_flag) {
+    if (o.body.any()) {
       throw std::invalid_argument("--model " + description.source +
                                   " is already scaled; --sex, --percentile, --stature and --mass "
                                   "do not apply");
     }
     return std::nullopt;
   }
-  const models::Sex sex = models::parseSex(o.sex.value_or("male"), "--sex");
-  if (o.stature_m.has_value() != o.mass_kg.has_value()) {
-    throw std::invalid_argument("--stature and --mass go together (got only " +
-                                std::string(o.stature_m ? "--stature" : "--mass") + ")");
-  }
-  if (o.stature_m) {
-    if (o.percentile) throw std::invalid_argument("--percentile conflicts with --stature/--mass");
-    models::BodyDimensions body{sex, *o.stature_m, *o.mass_kg};
-    models::validateBodyDimensions(body);
-    return body;
-  }
-  return models::presetBody(sex, o.percentile.value_or(50));
+  return bodyFromFlags(models::presetBody(models::Sex::Male, 50), o.body);
 }
 
 engine::Conversion parseConversion(const std::string& text) {
@@ -97,12 +85,7 @@ int runAvatarCommand(const AvatarCommandOptions& o, std::ostream& out, std::ostr
 }
 
 const models::FieldRanges& avatarFlagRanges() {
-  static const models::FieldRanges ranges(
-      "dhsim avatar flags", {
-                                {"avatar --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
-                                {"avatar --stature", "m", 1.0, 2.3, "stature (with --mass)"},
-                                {"avatar --mass", "kg", 20.0, 250.0, "body mass (with --stature)"},
-                            });
+  static const models::FieldRanges ranges("dhsim avatar flags", withBodyFlagRanges("avatar"));
   return ranges;
 }
 
@@ -111,15 +94,7 @@ Subcommand addAvatarCommand(CLI::App& dhsim) {
   CLI::App* command = dhsim.add_subcommand(
       "avatar",
       "Build a DH avatar scaled to a person; print its DOFs, segments, mass and CoM height");
-  command->add_option("--sex", o->sex, "male or female (default male)");
-  command
-      ->add_option("--percentile", o->percentile,
-                   "reference body: 5, 50 or 95 (default 50; male ISO 3411, female ANSUR II)")
-      ->check(documentedRange(avatarFlagRanges(), "avatar --percentile"));
-  command->add_option("--stature", o->stature_m, "stature, m (1.0-2.3; with --mass)")
-      ->check(documentedRange(avatarFlagRanges(), "avatar --stature"));
-  command->add_option("--mass", o->mass_kg, "body mass, kg (20-250; with --stature)")
-      ->check(documentedRange(avatarFlagRanges(), "avatar --mass"));
+  addBodyFlags(command, o->body, avatarFlagRanges());
   command->add_option("--model", o->model_path,
                       "avatar description file (YAML; default: built-in 55-DOF model)");
   command->add_flag("--hands", o->hands, "use the built-in model with 25-DOF hands (105 DOFs)");

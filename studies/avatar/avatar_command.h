@@ -5,16 +5,14 @@
 #include <ostream>
 #include <string>
 #include "models/field_range.h"
+#include "studies/common/body_flags.h"
 #include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
 struct AvatarCommandOptions {
-  bool report = true;               ///< writes report.html with the result (--no-report: does not)
-  std::optional<std::string> sex;   ///< "male" | "female"; default male
-  std::optional<int> percentile;    ///< 5 | 50 | 95; default 50
-  std::optional<double> stature_m;  ///< with mass_kg, instead of a percentile
-  std::optional<double> mass_kg;
+  bool report = true;  ///< writes report.html with the result (--no-report: does not)
+  BodyFlags body;      ///< default: the 50th-percentile male
   std::optional<std::string> model_path;  ///< avatar file; default the built-in description
   bool hands = false;                     ///< built-in description with 25-DOF hands
   std::optional<std::string> out_dir;     ///< writes avatar.yaml, avatar.glb, summary.json

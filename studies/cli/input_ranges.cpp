@@ -8,6 +8,7 @@
 #include "studies/ergonomics/posture_command.h"
 #include "studies/fitness_test/fitness_test_command.h"
 #include "studies/fitness_test/fitness_test_scenario.h"
+#include "studies/gait/gait_command.h"
 #include "studies/gait/gait_scenario.h"
 #include "studies/lever/lever_command.h"
 #include "studies/lever/lever_scenario.h"
@@ -24,7 +25,7 @@ const models::FieldRanges& commandLineRanges() {
     std::vector<models::FieldRange> rows;
     for (const models::FieldRanges* command :
          {&avatarFlagRanges(), &enduranceFlagRanges(), &leverFlagRanges(), &postureFlagRanges(),
-          &marchFlagRanges(), &fitnessTestFlagRanges(), &sweepFlagRanges()})
+          &gaitFlagRanges(), &marchFlagRanges(), &fitnessTestFlagRanges(), &sweepFlagRanges()})
       rows.insert(rows.end(), command->ranges().begin(), command->ranges().end());
     return models::FieldRanges("command-line flags", rows);
   }();

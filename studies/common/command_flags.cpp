@@ -20,6 +20,23 @@ CLI::Validator documentedRange(const models::FieldRanges& ranges, const std::str
       "in [" + models::numberText(range.min) + ", " + models::numberText(range.max) + "]");
 }
 
+void addBodyFlags(CLI::App* command, BodyFlags& body, const models::FieldRanges& ranges) {
+  const std::string name = command->get_name();
+  command->add_option("--sex", body.sex, "male or female (with --percentile, or alone)");
+  command
+      ->add_option("--percentile", body.percentile,
+                   "reference body: 5, 50 or 95 (male ISO 3411, female ANSUR II)")
+      ->check(documentedRange(ranges, name + " --percentile"));
+  command->add_option("--stature", body.stature_m, "stature, m (with --mass)")
+      ->check(documentedRange(ranges, name + " --stature"));
+  command->add_option("--mass", body.mass_kg, "body mass, kg (with --stature)")
+      ->check(documentedRange(ranges, name + " --mass"));
+}
+
+void addQuietFlag(CLI::App* command, bool& quiet) {
+  command->add_flag("--quiet", quiet, "no progress lines on stderr");
+}
+
 void addNoReportFlag(CLI::App* command, bool& report) {
   command->add_flag("!--no-report", report,
                     "do not write report.html, the result as a page for a browser (dhsim report "

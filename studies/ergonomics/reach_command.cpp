@@ -116,7 +116,7 @@ Subcommand addReachCommand(CLI::App& dhsim) {
                    "results folder: points.csv, zone.vti, one PNG per slice and measure, "
                    "summary.json")
       ->required();
-  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addQuietFlag(command, o->quiet);
   addNoReportFlag(command, o->report);
   return {command,
           [o](std::ostream& out, std::ostream& err) { return runReachCommand(*o, out, err); }};

@@ -50,7 +50,7 @@ FitnessTestScenario scenarioOf(const FitnessTestCommandOptions& o) {
   FitnessTestScenario sc;
   if (o.scenario) sc = loadFitnessTestScenario(*o.scenario);
   FitnessPerson& person = sc.person;
-  person.body = bodyFromFlags(person.body, o.sex, o.percentile, o.stature_m, o.mass_kg);
+  person.body = bodyFromFlags(person.body, o.body);
   if (o.age_years) person.age_years = checkedFlag("fitness-test --age", *o.age_years);
   if (o.vo2max_ml_kg_min)
     person.vo2max_ml_kg_min = checkedFlag("fitness-test --vo2max", *o.vo2max_ml_kg_min);
@@ -468,16 +468,14 @@ int runFitnessTestCommand(const FitnessTestCommandOptions& o, std::ostream& out,
 const models::FieldRanges& fitnessTestFlagRanges() {
   static const models::FieldRanges ranges(
       "dhsim fitness-test flags",
-      {
-          {"fitness-test --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
-          {"fitness-test --stature", "m", 1.0, 2.3, "stature (with --mass)"},
-          {"fitness-test --mass", "kg", 20.0, 250.0, "body mass (with --stature)"},
-          {"fitness-test --age", "years", 17.0, 100.0,
-           "age on the test day (the tables begin at 17)"},
-          {"fitness-test --vo2max", "ml/(kg min)", 15.0, 95.0, "maximal oxygen uptake"},
-          {"fitness-test --strength-scale", "1", 0.2, 3.0,
-           "x the built-in dynamic strength of every joint"},
-      });
+      withBodyFlagRanges("fitness-test", {
+                                             {"fitness-test --age", "years", 17.0, 100.0,
+                                              "age on the test day (the tables begin at 17)"},
+                                             {"fitness-test --vo2max", "ml/(kg min)", 15.0, 95.0,
+                                              "maximal oxygen uptake"},
+                                             {"fitness-test --strength-scale", "1", 0.2, 3.0,
+                                              "x the built-in dynamic strength of every joint"},
+                                         }));
   return ranges;
 }
 
@@ -487,13 +485,7 @@ Subcommand addFitnessTestCommand(CLI::App& dhsim) {
       "fitness-test",
       "A person's Army fitness test: each event a predicted motion within dynamic strength, "
       "verified in the forward simulator and scored on the published tables");
-  command->add_option("--sex", o->sex, "male or female (with --percentile, or alone)");
-  command->add_option("--percentile", o->percentile, "reference body: 5, 50 or 95")
-      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --percentile"));
-  command->add_option("--stature", o->stature_m, "stature, m (with --mass)")
-      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --stature"));
-  command->add_option("--mass", o->mass_kg, "body mass, kg (with --stature)")
-      ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --mass"));
+  addBodyFlags(command, o->body, fitnessTestFlagRanges());
   command->add_option("--age", o->age_years, "age on the test day, years (default 25)")
       ->check(documentedRange(fitnessTestFlagRanges(), "fitness-test --age"));
   command->add_option("--vo2max", o->vo2max_ml_kg_min, "maximal oxygen uptake, ml/(kg min)")
@@ -517,7 +509,7 @@ Subcommand addFitnessTestCommand(CLI::App& dhsim) {
                       "$XDG_CACHE_HOME/dhsim/gaits or ~/.cache/dhsim/gaits)");
   command->add_option("--out", o->out_dir, "results folder: one folder per event and summary.json")
       ->required();
-  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addQuietFlag(command, o->quiet);
   addNoReportFlag(command, o->report);
   return {command, [o](std::ostream& out, std::ostream& err) {
             return runFitnessTestCommand(*o, out, err);

@@ -8,15 +8,14 @@
 #include <string>
 #include <vector>
 #include "models/field_range.h"
+#include "studies/common/body_flags.h"
 #include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
 
 struct FitnessTestCommandOptions {
   bool report = true;  ///< writes report.html with the result (--no-report: does not)
-  std::optional<std::string> sex;
-  std::optional<int> percentile;
-  std::optional<double> stature_m, mass_kg;
+  BodyFlags body;      ///< --sex, --percentile, --stature, --mass
   /// A scenario file (studies/fitness_test/fitness_test_scenario.h); the flags below override it.
   /// Without one and without a flag: age 25, strength scale 1, the aft and its general standard.
   std::optional<std::string> scenario;

@@ -50,10 +50,9 @@ GaitScenario scenarioOf(const GaitCommandOptions& o) {
     sc.contact = terrainContact(*o.terrain);  // throws std::invalid_argument naming it
     sc.terrain = *o.terrain;
   }
-  if (o.percentile || o.sex || o.stature_m || o.mass_kg) {
+  if (o.body.any()) {
     sc.avatar.body =
-        bodyFromFlags(sc.avatar.body.value_or(models::presetBody(models::Sex::Male, 50)), o.sex,
-                      o.percentile, o.stature_m, o.mass_kg);
+        bodyFromFlags(sc.avatar.body.value_or(models::presetBody(models::Sex::Male, 50)), o.body);
   }
   checkGaitScenario(sc, "");
   return sc;
@@ -227,6 +226,11 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
   }
 }
 
+const models::FieldRanges& gaitFlagRanges() {
+  static const models::FieldRanges ranges("dhsim gait flags", withBodyFlagRanges("gait"));
+  return ranges;
+}
+
 Subcommand addGaitCommand(CLI::App& dhsim) {
   auto o = std::make_shared<GaitCommandOptions>();
   CLI::App* command = dhsim.add_subcommand(
@@ -238,10 +242,7 @@ Subcommand addGaitCommand(CLI::App& dhsim) {
                       "gait scenario YAML file, or a built-in: walk (50th-percentile male, "
                       "1.34 m/s, level, hard ground; default), loaded-walk (with a 30 kg "
                       "backpack)");
-  command->add_option("--sex", o->sex, "male or female (with --percentile, or alone)");
-  command->add_option("--percentile", o->percentile, "reference body: 5, 50 or 95");
-  command->add_option("--stature", o->stature_m, "stature, m (with --mass)");
-  command->add_option("--mass", o->mass_kg, "body mass, kg (with --stature)");
+  addBodyFlags(command, o->body, gaitFlagRanges());
   command->add_option("--speed", o->speed_m_s, "average walking or running speed, m/s, (0, 6]");
   command->add_option("--load", o->load_kg, "carried load, kg, [0, 100]");
   command->add_option("--grade", o->grade_pct, "ground grade, %, [-45, 45], uphill positive");
@@ -251,7 +252,7 @@ Subcommand addGaitCommand(CLI::App& dhsim) {
                    "results folder: solution.sto, grf.sto, metabolic.sto, motion.glb, "
                    "verification.json, plots, summary.json")
       ->required();
-  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addQuietFlag(command, o->quiet);
   addNoReportFlag(command, o->report);
   return {command,
           [o](std::ostream& out, std::ostream& err) { return runGaitCommand(*o, out, err); }};

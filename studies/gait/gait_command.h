@@ -5,6 +5,8 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include "models/field_range.h"
+#include "studies/common/body_flags.h"
 #include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
@@ -12,9 +14,7 @@ namespace dhsim::studies {
 struct GaitCommandOptions {
   bool report = true;             ///< writes report.html with the result (--no-report: does not)
   std::string scenario = "walk";  ///< file path or a built-in name (walk, loaded-walk)
-  std::optional<std::string> sex;
-  std::optional<int> percentile;
-  std::optional<double> stature_m, mass_kg;
+  BodyFlags body;                 ///< --sex, --percentile, --stature, --mass
   std::optional<double> speed_m_s, load_kg, grade_pct;
   std::optional<std::string> terrain;
   std::string out_dir;
@@ -27,6 +27,9 @@ struct GaitCommandOptions {
 /// (summary.json says why and names the worst constraint; no solution files), 2 bad input (no
 /// files).
 int runGaitCommand(const GaitCommandOptions& options, std::ostream& out, std::ostream& err);
+
+/// The documented ranges of the numeric flags of `dhsim gait` ("gait --flag").
+const models::FieldRanges& gaitFlagRanges();
 
 /// Adds `dhsim gait` with its flags to the command line `dhsim`.
 Subcommand addGaitCommand(CLI::App& dhsim);

@@ -296,7 +296,7 @@ Subcommand addLeverCommand(CLI::App& dhsim) {
       ->add_option("--intervals", o->intervals,
                    "collocation intervals (overrides the scenario's motion.intervals)")
       ->check(documentedRange(leverFlagRanges(), "lever --intervals"));
-  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addQuietFlag(command, o->quiet);
   addNoReportFlag(command, o->report);
   return {command,
           [o](std::ostream& out, std::ostream& err) { return runLeverCommand(*o, out, err); }};

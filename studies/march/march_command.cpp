@@ -46,8 +46,7 @@ bool leftModelRange(const std::string& reason) {
 MarchScenario scenarioOf(const MarchCommandOptions& o) {
   MarchScenario sc = loadMarchScenario(o.scenario);
   const models::BodyDimensions body =
-      bodyFromFlags({sc.person.sex, sc.person.stature_m, sc.person.mass_kg}, o.sex, o.percentile,
-                    o.stature_m, o.mass_kg);
+      bodyFromFlags({sc.person.sex, sc.person.stature_m, sc.person.mass_kg}, o.body);
   sc.person.sex = body.sex;
   sc.person.stature_m = body.stature_m;
   sc.person.mass_kg = body.mass_kg;
@@ -436,12 +435,7 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
 }
 
 const models::FieldRanges& marchFlagRanges() {
-  static const models::FieldRanges ranges(
-      "dhsim march flags", {
-                               {"march --percentile", "1", 5, 95, "reference body: 5, 50 or 95"},
-                               {"march --stature", "m", 1.0, 2.3, "stature (with --mass)"},
-                               {"march --mass", "kg", 20.0, 250.0, "body mass (with --stature)"},
-                           });
+  static const models::FieldRanges ranges("dhsim march flags", withBodyFlagRanges("march"));
   return ranges;
 }
 
@@ -454,13 +448,7 @@ Subcommand addMarchCommand(CLI::App& dhsim) {
   command->add_option("--scenario", o->scenario,
                       "march scenario YAML file, or a built-in: hot-march (4 h at 1.34 m/s with "
                       "30 kg in 32 C; default), road-march (19.3 km with 15.9 kg, self-paced)");
-  command->add_option("--sex", o->sex, "male or female (with --percentile, or alone)");
-  command->add_option("--percentile", o->percentile, "reference body: 5, 50 or 95")
-      ->check(documentedRange(marchFlagRanges(), "march --percentile"));
-  command->add_option("--stature", o->stature_m, "stature, m (with --mass)")
-      ->check(documentedRange(marchFlagRanges(), "march --stature"));
-  command->add_option("--mass", o->mass_kg, "body mass, kg (with --stature)")
-      ->check(documentedRange(marchFlagRanges(), "march --mass"));
+  addBodyFlags(command, o->body, marchFlagRanges());
   command->add_option("--cache", o->cache_dir,
                       "folder of solved gaits reused across runs (default "
                       "$XDG_CACHE_HOME/dhsim/gaits or ~/.cache/dhsim/gaits)");
@@ -469,7 +457,7 @@ Subcommand addMarchCommand(CLI::App& dhsim) {
                    "results folder: march.sto, physiology.sto, gaits/, motion.glb, plots, "
                    "summary.json")
       ->required();
-  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addQuietFlag(command, o->quiet);
   addNoReportFlag(command, o->report);
   return {command,
           [o](std::ostream& out, std::ostream& err) { return runMarchCommand(*o, out, err); }};

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 #include "models/field_range.h"
+#include "studies/common/body_flags.h"
 #include "studies/common/subcommand.h"
 
 namespace dhsim::studies {
@@ -13,9 +14,7 @@ namespace dhsim::studies {
 struct MarchCommandOptions {
   bool report = true;  ///< writes report.html with the result (--no-report: does not)
   std::string scenario = "hot-march";  ///< file path or a built-in name (hot-march, road-march)
-  std::optional<std::string> sex;
-  std::optional<int> percentile;
-  std::optional<double> stature_m, mass_kg;
+  BodyFlags body;                      ///< --sex, --percentile, --stature, --mass
   /// The gait library's folder; none: GaitLibrary::defaultFolder().
   std::optional<std::string> cache_dir;
   std::string out_dir;

@@ -175,7 +175,7 @@ Subcommand addSimulateCommand(CLI::App& dhsim) {
       ->add_option("--out", o->out_dir,
                    "results folder: states.sto, forces.sto, motion.glb, summary.json")
       ->required();
-  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addQuietFlag(command, o->quiet);
   addNoReportFlag(command, o->report);
   return {command,
           [o](std::ostream& out, std::ostream& err) { return runSimulateCommand(*o, out, err); }};

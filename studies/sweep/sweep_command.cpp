@@ -190,11 +190,12 @@ Subcommand addSweepCommand(CLI::App& dhsim) {
       "worker processes: sweep.csv and sweep.json, one row per case");
   command->add_option("--scenario", o->sweep_file, "sweep file (studies/sweep/sweep_file.h)")
       ->required();
-  command->add_option("--out", o->out_dir, "sweep folder: cases/, sweep.csv, sweep.json")->required();
+  command->add_option("--out", o->out_dir, "sweep folder: cases/, sweep.csv, sweep.json")
+      ->required();
   command->add_option("--jobs", o->jobs, "cases run at once (default: the cores)")
       ->check(documentedRange(sweepFlagRanges(), "sweep --jobs"));
   command->add_flag("--resume", o->resume, "run only the cases not yet complete in --out");
-  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addQuietFlag(command, o->quiet);
   addNoReportFlag(command, o->report);
   return {command,
           [o](std::ostream& out, std::ostream& err) { return runSweepCommand(*o, out, err); }};

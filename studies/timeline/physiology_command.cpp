@@ -372,7 +372,7 @@ Subcommand addPhysiologyCommand(CLI::App& dhsim) {
       ->add_option("--out", o->out_dir,
                    "results folder: physiology.sto, one PNG plot per quantity, summary.json")
       ->required();
-  command->add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  addQuietFlag(command, o->quiet);
   addNoReportFlag(command, o->report);
   return {command,
           [o](std::ostream& out, std::ostream& err) { return runPhysiologyCommand(*o, out, err); }};

@@ -78,7 +78,7 @@ TEST(AvatarCommand, BadInputGetsAClearMessageAndNoResults) {
       {"avatar --stature 3 --mass 70", "--stature: 3 is outside [1, 2.3] m"},
       {"avatar --stature 1.8 --mass 400", "--mass: 400 is outside [20, 250] kg"},
       {"avatar --stature 1.8", "--stature and --mass go together"},
-      {"avatar --percentile 40", "percentile = 40"},
+      {"avatar --percentile 40", "--percentile 40: expected 5, 50 or 95"},
       {"avatar --sex other", "--sex = 'other'"},
       {"avatar --model /nonexistent/avatar.yaml", "cannot open"},
       {"avatar --model " + bad_file.string(), "unknown parent 'nowhere'"},
