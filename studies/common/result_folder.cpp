@@ -128,6 +128,16 @@ void ResultFolder::writeJson(const std::string& name, const nlohmann::json& json
   if (!os) throw std::runtime_error("cannot write " + file);
 }
 
+void ResultFolder::copyFile(const std::string& source, const std::string& name) {
+  fs::copy_file(source, path(name), fs::copy_options::overwrite_existing);
+}
+
+void ResultFolder::commitWithSummary(const nlohmann::json& summary, const nlohmann::json& timing) {
+  writeJson("timing.json", timing);
+  writeJson("summary.json", summary);
+  commit();
+}
+
 void ResultFolder::commit() {
   if (committed_) return;
   if (commit_writer_) {

@@ -42,6 +42,8 @@ class ResultFolder {
   /// name, an empty one, or one with a "." or ".." part.
   std::string path(const std::string& name);
   void writeJson(const std::string& name, const nlohmann::json& json);
+  /// Copies the file `source` into the result as `name` (the scenario a run read, say).
+  void copyFile(const std::string& source, const std::string& name);
   /// A file written into the result from the files already in it, as the result is committed:
   /// called with the partial folder and the result's name (the last part of dir()).
   using CommitWriter = std::function<void(const std::string& partial_dir, const std::string& name)>;
@@ -56,6 +58,9 @@ class ResultFolder {
   /// Moves the partial folder into place (see the file comment). Throws std::runtime_error if the
   /// file system refuses; the previous result is then untouched.
   void commit();
+  /// Writes summary.json (the result's numbers) and timing.json (its wall-clock times, kept apart
+  /// so that the same input gives the same summary), then commits.
+  void commitWithSummary(const nlohmann::json& summary, const nlohmann::json& timing);
   /// Seals a failed run (Replace mode): drops every file written so far, writes `summary` (which
   /// must say the status and the message) as summary.json and commits, so that DIR says the run
   /// failed and holds nothing that could pass for its result.

@@ -42,9 +42,9 @@ VerificationReport verifySolution(engine::AvatarSystem& avatar, const engine::Oc
   }
   Eigen::VectorXd q0 = problem.held_posture.size() ? problem.held_posture : model.neutralPosture();
 
-  const controllers::PdGains gains = controllers::motionTrackingGains(
-      avatar, ref, problem.free_dofs, q0, o.feedback_frequency_hz, o.feedback_damping_ratio,
-      o.feedback_scale);
+  const controllers::PdGains gains =
+      controllers::motionTrackingGains(avatar, ref, problem.free_dofs, q0, o.feedback_frequency_hz,
+                                       o.feedback_damping_ratio, o.feedback_scale);
   avatar.setController(std::make_shared<controllers::TrackingController>(avatar, ref, gains));
 
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(model.numDofs());

@@ -182,9 +182,7 @@ int runPostureCommand(const PostureCommandOptions& o, std::ostream& out, std::os
     }
     if (folder) {
       engine::exportPoseGlb(avatar, solution.q, folder->path("posture.glb"));
-      folder->writeJson("timing.json", timing);
-      folder->writeJson("summary.json", j);
-      folder->commit();
+      folder->commitWithSummary(j, timing);
     }
     j.update(timing);
     out << (o.json ? j.dump(2) + "\n" : formatTable(avatar, solution));

@@ -80,9 +80,7 @@ int runReachCommand(const ReachCommandOptions& o, std::ostream& out, std::ostrea
                       sc.name + ": " + grid.point + " " + z.measures[m]);
       }
     }
-    folder.writeJson("timing.json", timing);
-    folder.writeJson("summary.json", j);
-    folder.commit();
+    folder.commitWithSummary(j, timing);
     j.update(timing);
     out << j.dump(2) << "\n";
     return 0;

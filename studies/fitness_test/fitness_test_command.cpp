@@ -399,10 +399,10 @@ int runFitnessTestCommand(const FitnessTestCommandOptions& o, std::ostream& out,
   }
 
   std::optional<ResultFolder> result_folder;
-  if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim fitness-test", err))
+  if (const int code =
+          openReportedResultFolder(result_folder, o.out_dir, "dhsim fitness-test", o.report, err))
     return code;
   ResultFolder& folder = *result_folder;
-  if (o.report) writeReportOnCommit(folder, err);
   const FitnessPerson& person = sc.person;
   nlohmann::json summary = {{"version", sc.version}, {"standard", sc.standard}};
   if (o.scenario) summary["scenario"] = sc.name;

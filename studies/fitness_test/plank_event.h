@@ -17,8 +17,8 @@
 
 #include "engine/multibody/avatar_system.h"
 #include "engine/optimal_control/ocp_problem.h"
-#include "studies/fitness_test/fitness_person.h"
 #include "studies/common/solution_verification.h"
+#include "studies/fitness_test/fitness_person.h"
 
 namespace dhsim::studies {
 

@@ -198,13 +198,13 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
   const GaitScenario& sc = setup->scenario;
 
   std::optional<ResultFolder> result_folder;
-  if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim gait", err)) return code;
+  if (const int code =
+          openReportedResultFolder(result_folder, o.out_dir, "dhsim gait", o.report, err))
+    return code;
   ResultFolder& folder = *result_folder;
-  if (o.report) writeReportOnCommit(folder, err);
   nlohmann::json summary;
   try {
-    std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
-                               std::filesystem::copy_options::overwrite_existing);
+    folder.copyFile(sc.source, "scenario.yaml");
     describeRun(summary, *setup);
     const GaitSolve solve = solveWithProgress(*setup, o.quiet, err);
     const engine::OcpSolution& solution = solve.solution;

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "engine/simulation/trajectory.h"
-#include "studies/gait/gait_problem.h"
 #include "studies/common/result_folder.h"
+#include "studies/gait/gait_problem.h"
 
 namespace dhsim::studies {
 

@@ -8,8 +8,8 @@
 #include "controllers/pd_gains.h"
 #include "controllers/tracking_controller.h"
 #include "engine/simulation/simulator.h"
-#include "studies/gait/gait_analysis.h"
 #include "studies/common/solution_verification.h"
+#include "studies/gait/gait_analysis.h"
 
 namespace dhsim::studies {
 
@@ -32,10 +32,9 @@ GaitVerification verifyGait(const GaitSetup& setup, const engine::Trajectory& st
   engine::AvatarSystem avatar(setup.avatar->modelPtr(),
                               replayConversion(*setup.avatar, setup.problem.free_dofs),
                               setup.avatar->options());
-  const controllers::PdGains gains =
-      controllers::motionTrackingGains(avatar, stride, setup.problem.free_dofs,
-                                       setup.standing_posture, o.feedback_frequency_hz,
-                                       o.feedback_damping_ratio);
+  const controllers::PdGains gains = controllers::motionTrackingGains(
+      avatar, stride, setup.problem.free_dofs, setup.standing_posture, o.feedback_frequency_hz,
+      o.feedback_damping_ratio);
   avatar.setController(std::make_shared<controllers::TrackingController>(avatar, reference, gains));
 
   Eigen::VectorXd q0 = setup.standing_posture, u0 = Eigen::VectorXd::Zero(n);

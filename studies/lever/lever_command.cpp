@@ -212,9 +212,7 @@ void writeSolvedPull(ResultFolder& folder, const LeverSetup& setup, const LeverS
   engine::exportMotionGlb(*setup.avatar, fullMotion(setup, solution.trajectory),
                           folder.path("motion.glb"));
   writePlots(folder, solution.trajectory, setup.problem.free_dofs);
-  folder.writeJson("timing.json", timing);
-  folder.writeJson("summary.json", summary);
-  folder.commit();
+  folder.commitWithSummary(summary, timing);
   nlohmann::json printed = summary;
   printed.update(timing);
   out << printed.dump(2) << "\n";
@@ -243,13 +241,13 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
   }
 
   std::optional<ResultFolder> result_folder;
-  if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim lever", err)) return code;
+  if (const int code =
+          openReportedResultFolder(result_folder, o.out_dir, "dhsim lever", o.report, err))
+    return code;
   ResultFolder& folder = *result_folder;
-  if (o.report) writeReportOnCommit(folder, err);
   nlohmann::json summary;
   try {
-    std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
-                               std::filesystem::copy_options::overwrite_existing);
+    folder.copyFile(sc.source, "scenario.yaml");
     describeRun(summary, sc, *setup, percentile);
     // A target no posture reaches: say so without a long, hopeless solve.
     if (const std::optional<std::string> unreachable = unreachableTarget(*setup, sc))

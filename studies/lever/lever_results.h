@@ -10,9 +10,9 @@
 
 #include "engine/optimal_control/ocp_problem.h"
 #include "engine/simulation/trajectory.h"
-#include "studies/lever/lever_scenario.h"
 #include "studies/common/motion_measures.h"
 #include "studies/common/solution_verification.h"
+#include "studies/lever/lever_scenario.h"
 
 namespace dhsim::studies {
 

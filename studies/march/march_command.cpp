@@ -361,13 +361,13 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
     return 2;
   }
   std::optional<ResultFolder> result_folder;
-  if (const int code = openResultFolder(result_folder, o.out_dir, "dhsim march", err)) return code;
+  if (const int code =
+          openReportedResultFolder(result_folder, o.out_dir, "dhsim march", o.report, err))
+    return code;
   ResultFolder& folder = *result_folder;
-  if (o.report) writeReportOnCommit(folder, err);
   nlohmann::json summary = {{"scenario", sc.name}};
   try {
-    std::filesystem::copy_file(sc.source, folder.path("scenario.yaml"),
-                               std::filesystem::copy_options::overwrite_existing);
+    folder.copyFile(sc.source, "scenario.yaml");
     GaitLibrary library(o.cache_dir.value_or(GaitLibrary::defaultFolder()));
     if (!o.quiet)
       err << "dhsim march: " << sc.name << ", " << sc.route.size() << " segment(s), " << sc.load_kg
@@ -408,9 +408,7 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
     const std::vector<MotionSegment> stretches = writeMotion(result, folder);
     summary = summarize(sc, result);
     summary["motion"] = motionJson(stretches);
-    folder.writeJson("timing.json", {{"wall_s", wall_s}, {"gait_solve_s", result.gait_solve_s}});
-    folder.writeJson("summary.json", summary);
-    folder.commit();
+    folder.commitWithSummary(summary, {{"wall_s", wall_s}, {"gait_solve_s", result.gait_solve_s}});
 
     char line[400];
     std::snprintf(

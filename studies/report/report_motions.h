@@ -22,8 +22,8 @@ namespace dhsim::studies {
 struct ReportMotion {
   std::string glb_file;  ///< path relative to the result folder, '/'-separated
   std::string title;
-  /// The cursor plot (studies/report/report_viewer/src/cursor_plot.js: title, x_label, x, panels), or
-  /// null when the folder has no series for this motion.
+  /// The cursor plot (studies/report/report_viewer/src/cursor_plot.js: title, x_label, x, panels),
+  /// or null when the folder has no series for this motion.
   nlohmann::json plot;
   /// Animation time to the plot's x (animation_map.js: period_s, anim_s, x); null without a plot.
   nlohmann::json map;

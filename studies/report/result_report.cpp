@@ -329,4 +329,11 @@ void writeReportOnCommit(ResultFolder& folder, std::ostream& warnings) {
       warnings);
 }
 
+int openReportedResultFolder(std::optional<ResultFolder>& folder, const std::string& dir,
+                             const std::string& command, bool report, std::ostream& err) {
+  if (const int code = openResultFolder(folder, dir, command, err)) return code;
+  if (report) writeReportOnCommit(*folder, err);
+  return 0;
+}
+
 }  // namespace dhsim::studies

@@ -15,6 +15,7 @@
 // Plots and glb files are embedded (base64), as are the viewer's script and style, so the page
 // is one file that can be moved or mailed alone; its file links are relative to the folder.
 
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -34,5 +35,11 @@ std::string writeResultReport(const std::string& dir, const std::string& name = 
 /// Has `folder` write its report.html as it is committed (ResultFolder::writeOnCommit); a page
 /// that cannot be written is a warning on `warnings`.
 void writeReportOnCommit(ResultFolder& folder, std::ostream& warnings);
+
+/// Opens `folder` as the result folder `dir` of a command run (openResultFolder) and, unless
+/// `report` is false, has it write report.html as it is committed. Returns 0, or the exit code
+/// after printing why the folder cannot be opened.
+int openReportedResultFolder(std::optional<ResultFolder>& folder, const std::string& dir,
+                             const std::string& command, bool report, std::ostream& err);
 
 }  // namespace dhsim::studies

@@ -132,9 +132,7 @@ int runSimulateCommand(const SimulateCommandOptions& o, std::ostream& out, std::
       engine::writeSto(result.states, folder.path("states.sto"), angular, "states");
       engine::writeSto(result.forces, folder.path("forces.sto"), angular, "forces");
       engine::exportMotionGlb(avatar, result.states, folder.path("motion.glb"));
-      folder.writeJson("timing.json", timing);
-      folder.writeJson("summary.json", j);
-      folder.commit();
+      folder.commitWithSummary(j, timing);
       nlohmann::json printed = j;
       printed.update(timing);
       out << printed.dump(2) << "\n";

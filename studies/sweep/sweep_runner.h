@@ -40,7 +40,7 @@ struct SweepLayout {
   std::string dir;         ///< the sweep folder
   std::string executable;  ///< the dhsim binary that runs each case (with --quiet where it has it)
   std::string worker = "local";  ///< who runs the cases, for the records ("rank 1 on host")
-  bool case_reports = true;       ///< each case writes its report.html (else --no-report)
+  bool case_reports = true;      ///< each case writes its report.html (else --no-report)
 };
 
 /// Makes DIR a sweep folder for `sweep`: refuses (std::invalid_argument) a file or a non-empty

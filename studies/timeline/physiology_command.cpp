@@ -321,12 +321,10 @@ int runPhysiologyCommand(const PhysiologyCommandOptions& o, std::ostream& out, s
 
       const engine::Trajectory timeline = physiologyTimeline(result.samples);
       const nlohmann::json summary = summarize(result, scenario, o.scenario);
-      folder.writeJson("timing.json", {{"wall_s", wall_s}});
       engine::writeSto(timeline, folder.path("physiology.sto"), {}, "physiology",
                        {{"scenario", o.scenario}});
       writePhysiologyPlots(timeline, folder);
-      folder.writeJson("summary.json", summary);
-      folder.commit();
+      folder.commitWithSummary(summary, {{"wall_s", wall_s}});
 
       char line[320];
       std::snprintf(
