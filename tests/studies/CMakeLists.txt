@@ -29,9 +29,10 @@ dhsim_add_study_test(fitness_test)
 dhsim_add_study_test(sweep)
 dhsim_add_study_test(cli)
 # One result folder of every study that writes one, made by the fixtures below into
-# DHSIM_STUDY_RESULTS, small problems all: the gait sagittal on 15 intervals, the lever on 8, a
-# 20-minute sagittal march, the fitness test's cheapest complete run. The report viewer's browser
-# tests open the gait's and the sweep's pages; summary_units_check reads every name they write.
+# DHSIM_STUDY_RESULTS, small problems all: the gait sagittal on 15 intervals, the lever on 4, a
+# 3 x 3 x 3 reach zone, a 4-minute sagittal march, the fitness test's cheapest complete run. The
+# report viewer's browser tests open the gait's and the sweep's pages; summary_units_check reads
+# every name they write.
 set(DHSIM_STUDY_RESULTS ${PROJECT_BINARY_DIR}/study_results)
 set(DHSIM_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # dhsim_add_study_result(<name> <dhsim arguments>...): the fixture study_result.<name>.
@@ -45,9 +46,10 @@ dhsim_add_study_result(simulate simulate --quiet --scenario stand
   --out ${DHSIM_STUDY_RESULTS}/simulate)
 dhsim_add_study_result(physiology physiology --quiet --scenario hot-march
   --out ${DHSIM_STUDY_RESULTS}/physiology)
-dhsim_add_study_result(lever lever --quiet --intervals 8 --out ${DHSIM_STUDY_RESULTS}/lever)
+dhsim_add_study_result(lever lever --quiet --intervals 4 --out ${DHSIM_STUDY_RESULTS}/lever)
 dhsim_add_study_result(posture posture --scenario cab --out ${DHSIM_STUDY_RESULTS}/posture)
-dhsim_add_study_result(reach reach --quiet --scenario cab-reach --out ${DHSIM_STUDY_RESULTS}/reach)
+dhsim_add_study_result(reach reach --quiet --scenario ${DHSIM_TEST_DATA}/report-reach.yaml
+  --out ${DHSIM_STUDY_RESULTS}/reach)
 dhsim_add_study_result(grasp grasp --scenario lever-grasp --out ${DHSIM_STUDY_RESULTS}/grasp)
 dhsim_add_study_result(gait gait --quiet --scenario ${DHSIM_TEST_DATA}/report-walk.yaml
   --out ${DHSIM_STUDY_RESULTS}/gait)
