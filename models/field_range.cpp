@@ -44,6 +44,12 @@ std::string numberText(double value) {
   return text;
 }
 
+std::string fixedText(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
 std::string fieldPattern(const std::string& field) {
   std::string out;
   out.reserve(field.size());

@@ -63,4 +63,7 @@ std::string fieldPattern(const std::string& field);
 /// ("86400"), others as printf's %g ("1e-09", "0.25", "2.592e+06"), "inf", "nan".
 std::string numberText(double value);
 
+/// A number with `decimals` digits after the point, as printf's %.*f ("1.34", "396").
+std::string fixedText(double value, int decimals);
+
 }  // namespace dhsim::models

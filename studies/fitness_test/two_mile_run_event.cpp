@@ -7,12 +7,15 @@
 #include <stdexcept>
 
 #include "engine/optimal_control/ipopt_solver.h"
+#include "models/field_range.h"
 #include "physiology/metabolic_equations.h"
 #include "physiology/physiology_run.h"
 #include "physiology/race_pace.h"
 
 namespace dhsim::studies {
 namespace {
+
+using models::fixedText;
 
 using physiology::JointGroup;
 using physiology::kNumJointGroups;
@@ -23,12 +26,6 @@ constexpr double kCapacityDrop = 0.05;
 
 /// The fastest candidate solved from the built-in guess instead of a slower neighbour, m/s.
 constexpr double kColdStartSpeed_m_s = 3.0;
-
-std::string fixed(double value, int decimals) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
 
 /// The gait search and the run it leads to.
 class TwoMileRun {
@@ -85,9 +82,9 @@ class TwoMileRun {
         above = next;
       }
       if (below < 0)
-        throw std::runtime_error("two_mile_run: even " + fixed(speedOf(lowest), 2) +
-                                 " m/s costs more than VO2max " + fixed(out_.vo2max_ml_kg_min, 1) +
-                                 " mL/(kg min) sustains over 2 miles");
+        throw std::runtime_error(
+            "two_mile_run: even " + fixedText(speedOf(lowest), 2) + " m/s costs more than VO2max " +
+            fixedText(out_.vo2max_ml_kg_min, 1) + " mL/(kg min) sustains over 2 miles");
     }
 
     const RunningGait& lo = out_.gaits[solved_.at(below)];
@@ -124,7 +121,7 @@ class TwoMileRun {
   double speedOf(int k) const { return std::round(k * o_.speed_step_m_s * 1e9) / 1e9; }
 
   std::runtime_error noGait(int k, const std::string& which) const {
-    return std::runtime_error("two_mile_run: no gait at " + fixed(speedOf(k), 2) + " m/s (" +
+    return std::runtime_error("two_mile_run: no gait at " + fixedText(speedOf(k), 2) + " m/s (" +
                               which + "): Ipopt " + last_status_);
   }
 
@@ -135,12 +132,12 @@ class TwoMileRun {
     GroupValues fresh;
     fresh.fill(1.0);
     const GaitScenario sc = runningGaitScenario(person_, o_, v, fresh);
-    if (o_.progress) o_.progress("two_mile_run: running gait at " + fixed(v, 2) + " m/s");
+    if (o_.progress) o_.progress("two_mile_run: running gait at " + fixedText(v, 2) + " m/s");
     const LibraryGait found = library_.gait(sc, neighbour ? &neighbour->gait.solution : nullptr);
     if (!found.solution.success) {
       last_status_ = found.solution.status;
       last_infeasible_ = engine::isInfeasibleStatus(last_status_);
-      out_.unsolved.push_back(fixed(v, 2) + " m/s: " + last_status_);
+      out_.unsolved.push_back(fixedText(v, 2) + " m/s: " + last_status_);
       if (o_.progress) o_.progress("two_mile_run:   no gait: Ipopt " + last_status_);
       return nullptr;
     }
@@ -151,12 +148,13 @@ class TwoMileRun {
         g.vo2_ml_kg_min <=
         physiology::sustainableVo2maxFraction(o_.distance_m / v) * out_.vo2max_ml_kg_min;
     if (o_.progress)
-      o_.progress("two_mile_run:   " + fixed(g.gait.cadence_steps_min, 0) + " steps/min, flight " +
-                  fixed(g.gait.flight_pct, 0) + " %, VO2 " + fixed(g.vo2_ml_kg_min, 1) +
-                  " mL/(kg min)" + (found.cache_hit ? " (from the library)" : "") + ", " +
+      o_.progress("two_mile_run:   " + fixedText(g.gait.cadence_steps_min, 0) +
+                  " steps/min, flight " + fixedText(g.gait.flight_pct, 0) + " %, VO2 " +
+                  fixedText(g.vo2_ml_kg_min, 1) + " mL/(kg min)" +
+                  (found.cache_hit ? " (from the library)" : "") + ", " +
                   (g.within_sustainable ? "within" : "beyond") + " the sustainable uptake; " +
                   mostLoadedGroup(g.gait) + " at " +
-                  fixed(g.gait.peak_load[mostLoadedIndex(g.gait)], 2) + " of its strength");
+                  fixedText(g.gait.peak_load[mostLoadedIndex(g.gait)], 2) + " of its strength");
     solved_[k] = out_.gaits.size();
     out_.gaits.push_back(std::move(g));
     return &out_.gaits.back();
@@ -198,10 +196,10 @@ class TwoMileRun {
         capacity[g] = quantizedStrengthScale(out_.residual_capacity[g], kCapacityDrop);
       const GaitScenario sc = runningGaitScenario(person_, o_, speedOf(at), capacity);
       if (o_.progress)
-        o_.progress("two_mile_run: the " + fixed(speedOf(at), 2) + " m/s gait at the strength " +
-                    "left at the finish (" +
+        o_.progress("two_mile_run: the " + fixedText(speedOf(at), 2) +
+                    " m/s gait at the strength " + "left at the finish (" +
                     physiology::toString(physiology::kAllJointGroups[worst]) + " " +
-                    fixed(capacity[worst], 2) + ")");
+                    fixedText(capacity[worst], 2) + ")");
       const LibraryGait fatigued = library_.gait(sc, &out_.gaits[solved_.at(at)].gait.solution);
       out_.fatigued_gait_status = fatigued.solution.status;
       out_.fatigued_capacity = capacity;
@@ -214,14 +212,14 @@ class TwoMileRun {
                     fatigued.solution.status);
       if (!o_.fatigue_limits_pace) break;
       if (!infeasible)
-        throw std::runtime_error("two_mile_run: the fatigued gait at " + fixed(speedOf(at), 2) +
+        throw std::runtime_error("two_mile_run: the fatigued gait at " + fixedText(speedOf(at), 2) +
                                  " m/s was not solved: Ipopt " + fatigued.solution.status);
       out_.limiting_factor =
           std::string("fatigue_") + physiology::toString(physiology::kAllJointGroups[worst]);
       k = at - 1;
       if (k < candidate(o_.min_speed_m_s, true))
         throw std::runtime_error("two_mile_run: fatigue leaves no gait at " +
-                                 fixed(speedOf(k + 1), 2) + " m/s or faster");
+                                 fixedText(speedOf(k + 1), 2) + " m/s or faster");
       if (!gaitAt(k, &out_.gaits[solved_.at(at)])) throw noGait(k, "a slower candidate");
       const double rate_W = out_.gaits[solved_.at(k)].gait.metabolic_rate_W;
       rate_of_speed_ = [rate_W, v0 = speedOf(k)](double v) { return rate_W * v / v0; };
@@ -251,8 +249,9 @@ class TwoMileRun {
       // bisection.
       if (!within(kMaxSlowdowns))
         throw std::runtime_error("two_mile_run: core temperature above " +
-                                 fixed(o_.core_temp_limit_C, 1) + " C before the finish even at " +
-                                 fixed(pace * (1.0 - 0.01 * kMaxSlowdowns), 2) + " m/s");
+                                 fixedText(o_.core_temp_limit_C, 1) +
+                                 " C before the finish even at " +
+                                 fixedText(pace * (1.0 - 0.01 * kMaxSlowdowns), 2) + " m/s");
       int hot = 0, ok = kMaxSlowdowns;
       while (ok - hot > 1) {
         const int mid = (hot + ok) / 2;
@@ -310,7 +309,7 @@ class TwoMileRun {
   void replay() {
     const RunningGait& g = out_.gaits.at(static_cast<size_t>(out_.race_gait));
     if (o_.progress)
-      o_.progress("two_mile_run: replaying the " + fixed(g.gait.scenario.speed_m_s, 2) +
+      o_.progress("two_mile_run: replaying the " + fixedText(g.gait.scenario.speed_m_s, 2) +
                   " m/s gait in the forward simulator");
     const GaitSetup setup = buildGait(g.gait.scenario);
     GaitVerificationOptions replay;

@@ -10,6 +10,7 @@
 
 #include "engine/multibody/avatar_system.h"
 #include "engine/optimal_control/ipopt_solver.h"
+#include "models/field_range.h"
 #include "models/joint_strength.h"
 #include "physiology/metabolic_equations.h"
 #include "physiology/muscle_pool_load.h"
@@ -19,6 +20,8 @@
 
 namespace dhsim::studies {
 namespace {
+
+using models::fixedText;
 
 using physiology::JointGroup;
 using physiology::kNumJointGroups;
@@ -33,12 +36,6 @@ std::string clock(double t_s) {
   char text[32];
   const int minutes = static_cast<int>(std::floor(t_s / 60.0 + 1e-9));
   std::snprintf(text, sizeof text, "%d:%02d h", minutes / 60, minutes % 60);
-  return text;
-}
-
-std::string number(double value, int decimals) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;
 }
 
@@ -244,8 +241,8 @@ class March {
       if (t_s_ >= next_progress_s_ - kTimeEps_s) {
         next_progress_s_ += options_.progress_interval_s;
         const physiology::TimelineSample p = run_.sample();
-        progress(clock(t_s_) + ", " + number(distance_m_ / 1000.0, 2) + " km, core " +
-                 number(p.core_temp_C, 2) + " C, HR " + number(p.hr_bpm, 0) + " bpm, " +
+        progress(clock(t_s_) + ", " + fixedText(distance_m_ / 1000.0, 2) + " km, core " +
+                 fixedText(p.core_temp_C, 2) + " C, HR " + fixedText(p.hr_bpm, 0) + " bpm, " +
                  std::to_string(solves_ + hits_) + " gaits");
       }
     }
@@ -265,13 +262,13 @@ class March {
     }
     if (hr_high_since_s_ < 0.0) hr_high_since_s_ = t_s_;
     if (t_s_ - hr_high_since_s_ >= sc_.limits.heart_rate_hold_s - kTimeEps_s)
-      end("heart_rate_max", "within " + number(sc_.limits.heart_rate_margin_bpm, 0) +
+      end("heart_rate_max", "within " + fixedText(sc_.limits.heart_rate_margin_bpm, 0) +
                                 " bpm of the maximum for " +
-                                number(sc_.limits.heart_rate_hold_s / 60.0, 1) + " min");
+                                fixedText(sc_.limits.heart_rate_hold_s / 60.0, 1) + " min");
   }
 
   void rest(double duration_s, bool load_off) {
-    event("rest", number(duration_s / 60.0, 1) + " min, load " + (load_off ? "off" : "on"));
+    event("rest", fixedText(duration_s / 60.0, 1) + " min, load " + (load_off ? "off" : "on"));
     holdRest(!load_off);
     record();
     advance(t_s_ + duration_s);
@@ -287,9 +284,9 @@ class March {
       return found->second < 0 ? nullptr : &result_.gaits[static_cast<size_t>(found->second)];
     const engine::OcpSolution* warm =
         gait_ >= 0 ? &result_.gaits[static_cast<size_t>(gait_)].solution : nullptr;
-    progress(clock(t_s_) + ", " + number(distance_m_ / 1000.0, 2) + " km: gait at " +
-             number(speed, 2) + " m/s, " + number(g.grade_pct, 1) + " %, strength " + scalesText() +
-             " ...");
+    progress(clock(t_s_) + ", " + fixedText(distance_m_ / 1000.0, 2) + " km: gait at " +
+             fixedText(speed, 2) + " m/s, " + fixedText(g.grade_pct, 1) + " %, strength " +
+             scalesText() + " ...");
     LibraryGait found = library_.gait(g, warm);
     if (!found.rejected_entry.empty()) event("gait_library_entry_rejected", found.rejected_entry);
     if (found.cache_hit) {
@@ -300,7 +297,7 @@ class March {
     }
     if (!found.solution.success) {
       last_failure_ = found.solution.status;
-      event("gait_not_found", "at " + number(speed, 2) + " m/s: " + found.solution.status);
+      event("gait_not_found", "at " + fixedText(speed, 2) + " m/s: " + found.solution.status);
       progress("  no gait: " + found.solution.status);
       known_[key] = -1;
       return nullptr;
@@ -311,12 +308,13 @@ class March {
     m.rejected_entry = found.rejected_entry;
     m.first_used_s = t_s_;
     event(found.cache_hit ? "gait_from_library" : "gait_solved",
-          number(speed, 2) + " m/s, " + number(m.cadence_steps_min, 1) + " steps/min, " +
-              number(m.metabolic_rate_W, 0) + " W");
+          fixedText(speed, 2) + " m/s, " + fixedText(m.cadence_steps_min, 1) + " steps/min, " +
+              fixedText(m.metabolic_rate_W, 0) + " W");
     progress("  " + std::string(found.cache_hit ? "from the library" : "solved") + ": " +
-             number(m.cadence_steps_min, 1) + " steps/min, step " + number(m.step_length_m, 2) +
-             " m, " + number(m.metabolic_rate_W, 0) + " W (Pandolf " + number(m.pandolf_rate_W, 0) +
-             " W), " + number(found.solution.wall_s, 1) + " s");
+             fixedText(m.cadence_steps_min, 1) + " steps/min, step " +
+             fixedText(m.step_length_m, 2) + " m, " + fixedText(m.metabolic_rate_W, 0) +
+             " W (Pandolf " + fixedText(m.pandolf_rate_W, 0) + " W), " +
+             fixedText(found.solution.wall_s, 1) + " s");
     result_.gaits.push_back(std::move(m));
     known_[key] = static_cast<int>(result_.gaits.size()) - 1;
     return &result_.gaits.back();
@@ -325,7 +323,7 @@ class March {
   std::string scalesText() const {
     std::string out;
     for (JointGroup g : {JointGroup::Hip, JointGroup::Knee, JointGroup::Ankle}) {
-      out += (out.empty() ? "" : "/") + number(scale_[static_cast<int>(g)], 2);
+      out += (out.empty() ? "" : "/") + fixedText(scale_[static_cast<int>(g)], 2);
     }
     return out + " (hip/knee/ankle)";
   }
@@ -347,7 +345,7 @@ class March {
                            : *seg.distance_m / seg.pace.finish_in_s;
       const MarchGait* g = gaitAt(v);
       if (!g) {
-        endWithoutGait("at " + number(v, 2) + " m/s");
+        endWithoutGait("at " + fixedText(v, 2) + " m/s");
         return -1;
       }
       return index(g);
@@ -406,7 +404,7 @@ class March {
       v = next;
     }
     if (!best) {
-      endWithoutGait("at " + number(sc_.limits.min_speed_m_s, 2) + " m/s or faster");
+      endWithoutGait("at " + fixedText(sc_.limits.min_speed_m_s, 2) + " m/s or faster");
       return -1;
     }
     return index(best);
