@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/types.h>
+
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +33,6 @@ using dhsim::studies::SweepFileError;
 using dhsim::test::CommandRun;
 using dhsim::test::runDhsim;
 using dhsim::test::runDhsimOnMpi;
-
 
 fs::path writeFile(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -352,23 +355,34 @@ TEST(SweepCommand, AKilledSweepResumesWhereItStopped) {
                                     " --out " + (dir / "whole").string());
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
 
-  // Killed (SIGKILL: no clean-up) part of the way; whatever it finished has its record.
+  // Killed (SIGKILL: no clean-up) part of the way, once its first case has its record;
+  // whatever it finished has its record.
   const fs::path out = dir / "killed";
   const std::string sweep_cmd = std::string(DHSIM_BINARY_DIR) +
                                 "/bin/dhsim sweep --quiet --jobs 1 --scenario " + file.string() +
                                 " --out " + out.string();
-  std::system(("timeout -s KILL 0.4 " + sweep_cmd + " > /dev/null 2>&1").c_str());
+  FILE* started = popen((sweep_cmd + " > /dev/null 2>&1 & echo $!").c_str(), "r");
+  ASSERT_NE(started, nullptr);
+  long pid = 0;
+  ASSERT_EQ(std::fscanf(started, "%ld", &pid), 1);
+  pclose(started);
+  auto records = [&] {
+    size_t n = 0;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(out / "records", ec))
+      n += entry.path().extension() == ".json";
+    return n;
+  };
+  for (int i = 0; i < 1200 && records() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_EQ(::kill(static_cast<pid_t>(pid), SIGKILL), 0) << "the sweep ended before it was killed";
   // The case it was running when killed carries on alone; let it end.
   for (int i = 0; i < 600; ++i) {
     // "[c]ases" matches the case's --out, not this shell's own command line.
     if (std::system(("pgrep -f '" + out.string() + "/[c]ases' > /dev/null").c_str()) != 0) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  size_t complete = 0;
-  if (fs::exists(out / "records")) {
-    for (const auto& entry : fs::directory_iterator(out / "records"))
-      complete += entry.path().extension() == ".json";
-  }
+  const size_t complete = records();
   EXPECT_FALSE(fs::exists(out / "sweep.csv"));
   EXPECT_LT(complete, 9u) << "the sweep ended before it was killed";
   const CommandRun resumed =
