@@ -202,7 +202,7 @@ void enterFile(const std::string& path, std::vector<std::string>& chain) {
 YAML::Node loadAvatarYaml(const Reader& reader, const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = loadYamlFile(path);
   } catch (const YAML::BadFile&) {
     throw AvatarFileError(path + ": cannot open the file");
   } catch (const YAML::ParserException& e) {

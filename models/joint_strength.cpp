@@ -142,7 +142,7 @@ struct StrengthFileHeader {
 YAML::Node loadStrengthFile(const Reader& reader, const std::string& strength_file) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(strength_file);
+    root = loadYamlFile(strength_file);
   } catch (const YAML::BadFile&) {
     reader.fail("file", "cannot be read");
   } catch (const YAML::Exception& e) {

@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <filesystem>
 #include <initializer_list>
+#include <ios>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +15,19 @@
 #include "models/field_range.h"
 
 namespace dhsim::models {
+
+/// The YAML of the file at `path`, as YAML::LoadFile reads it; but a path that is no regular file
+/// (a folder, a device) or that cannot be read to its end throws YAML::BadFile as a missing file
+/// does, not the stream's own exception.
+inline YAML::Node loadYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw YAML::BadFile(path);
+  try {
+    return YAML::LoadFile(path);
+  } catch (const std::ios_base::failure&) {
+    throw YAML::BadFile(path);
+  }
+}
 
 /// Reads fields of one YAML file and throws `Error` with messages naming the file, the field path
 /// ("branches[2].rows[0] (knee_flexion_r).lower") and the value. With `ranges`, every number and

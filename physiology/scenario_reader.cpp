@@ -274,7 +274,7 @@ Scenario parseScenario(const YAML::Node& root, const std::string& source) {
 Scenario loadScenario(const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = models::loadYamlFile(path);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(path + ": cannot read scenario: " + e.what());
   }

@@ -14,7 +14,7 @@ std::string builtinScenarioPath(const std::string& name) {
 YAML::Node loadScenarioYaml(const std::string& path, const std::string& builtins) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = models::loadYamlFile(path);
   } catch (const YAML::BadFile&) {
     throw ScenarioError(path + ": cannot open the file (built-in scenarios: " + builtins + ")");
   } catch (const YAML::ParserException& e) {

@@ -1,4 +1,5 @@
 #include "studies/fitness_test/fitness_scoring.h"
+#include "models/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -52,7 +53,7 @@ const std::vector<std::string>& fitnessEventNames() {
 ScoringTable readScoringTable(const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = models::loadYamlFile(path);
   } catch (const YAML::Exception& e) {
     throw FitnessScoringError(path + ": " + e.what());
   }

@@ -166,7 +166,7 @@ std::string caseId(size_t i) {
 /// The sweep file's YAML; SweepFileError if it cannot be opened or is not YAML.
 YAML::Node loadSweepYaml(const std::string& path) {
   try {
-    return YAML::LoadFile(path);
+    return models::loadYamlFile(path);
   } catch (const YAML::BadFile&) {
     throw SweepFileError(path + ": cannot open the file");
   } catch (const YAML::ParserException& e) {
@@ -197,7 +197,7 @@ void readBaseScenario(const Reader& r, const YAML::Node& root, const std::string
         (p.is_absolute() ? p : std::filesystem::path(path).parent_path() / p).string();
   }
   try {
-    sweep.base = YAML::LoadFile(sweep.scenario_path);
+    sweep.base = models::loadYamlFile(sweep.scenario_path);
   } catch (const YAML::Exception&) {
     r.fail("scenario", "'" + base_name +
                            "' is neither a built-in scenario nor a readable YAML file (" +

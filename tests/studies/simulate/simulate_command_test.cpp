@@ -128,7 +128,7 @@ TEST(SimulateCommand, TimedPushTopplesTheStander) {
   auto run = [&](const std::string& scenario) {
     const auto out = freshDir(scenario, false);
     const CommandRun r = runDhsim("simulate --quiet --scenario " +
-                               (dir / (scenario + ".yaml")).string() + " --out " + out.string());
+                                  (dir / (scenario + ".yaml")).string() + " --out " + out.string());
     return std::make_pair(r, out);
   };
   const auto [calm, calm_dir] = run("calm");
@@ -144,6 +144,20 @@ TEST(SimulateCommand, TimedPushTopplesTheStander) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("loads[0].time[1]: times must increase"), std::string::npos)
       << bad.output;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SimulateCommand, AFolderGivenAsTheScenarioIsRefusedAsUnreadable) {
+  const auto dir = freshDir("folder_as_scenario");
+  const CommandRun run =
+      runDhsim("simulate --scenario " + dir.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(dir.string() + ": cannot open the file"), std::string::npos)
+      << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 }  // namespace
