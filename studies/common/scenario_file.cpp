@@ -7,8 +7,10 @@
 namespace dhsim::studies {
 
 std::string builtinScenarioPath(const std::string& name) {
+  if (name.find('/') != std::string::npos) return "";
   const std::filesystem::path path = std::filesystem::path(DHSIM_SCENARIOS_DIR) / (name + ".yaml");
-  return name.find('/') == std::string::npos && std::filesystem::exists(path) ? path.string() : "";
+  std::error_code ec;  // a name too long for a file name is no built-in scenario either
+  return std::filesystem::is_regular_file(path, ec) ? path.string() : "";
 }
 
 YAML::Node loadScenarioYaml(const std::string& path, const std::string& builtins) {

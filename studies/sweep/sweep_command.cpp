@@ -47,7 +47,8 @@ int readSweep(const SweepCommandOptions& options, SweepFile& sweep, SweepLayout&
               std::ostream& err) {
   return setUpStep(err, [&] {
     const std::string builtin = builtinScenarioPath(options.sweep_file);
-    sweep = readSweepFile(!builtin.empty() && !std::filesystem::exists(options.sweep_file)
+    std::error_code ec;
+    sweep = readSweepFile(!builtin.empty() && !std::filesystem::exists(options.sweep_file, ec)
                               ? builtin
                               : options.sweep_file);
     layout.dir = options.out_dir;

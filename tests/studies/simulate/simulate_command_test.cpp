@@ -160,4 +160,13 @@ TEST(SimulateCommand, AFolderGivenAsTheScenarioIsRefusedAsUnreadable) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+TEST(SimulateCommand, AScenarioNameTooLongForAFileIsRefusedAsUnreadable) {
+  const auto dir = freshDir("long_scenario_name");
+  const std::string name(300, 'w');
+  const CommandRun run =
+      runDhsim("simulate --scenario " + name + " --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(name + ": cannot open the file"), std::string::npos) << run.output;
+}
+
 }  // namespace
