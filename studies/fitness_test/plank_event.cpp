@@ -108,6 +108,13 @@ PlankPrediction predictPlank(const FitnessPerson& person, const PlankOptions& o)
                                 Eigen::Vector3d(inf, inf, touch_z + kOnTheFloor_m)});
     }
   }
+  // The trunk above the floor: only the spheres of the forearms, hands and feet meet the ground, so
+  // without these bounds the body can sink through it (from one start of the 50th-percentile male
+  // a solve reached a 2 % lower effort with the pelvis 10 cm below the floor and the trunk turned
+  // past the vertical, and the holds of one sex's sizes no longer agreed).
+  for (const char* point : {"hip_point", "suprasternale"})
+    p.point_bounds.push_back({point, Eigen::Vector3d(-inf, -inf, 0.0),
+                              Eigen::Vector3d(inf, inf, inf)});
   p.effort_weight = 1.0 / o.replay_s;
   p.normalize_effort_by_strength = true;
   p.strength_limits = true;
