@@ -21,6 +21,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(DhsimDependencies)
 include(DhsimWarnings)
 include(DhsimSanitizers)
+include(DhsimSourceDigest)
 
 add_subdirectory(models)
 add_subdirectory(engine)

@@ -33,6 +33,7 @@ add_library(dhsim_engine
   optimal_control/goals/torque_rate_goal.cpp
   optimal_control/hermite_simpson_transcription.cpp
   optimal_control/ipopt_solver.cpp
+  optimal_control/reproducible_linear_algebra.cpp
   optimal_control/trapezoidal_transcription.cpp
   posture/closest_posture.cpp
   posture/human_performance_measures.cpp
@@ -45,5 +46,5 @@ add_library(dhsim_engine
 target_include_directories(dhsim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_engine
   PUBLIC dhsim_models SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen
-  PRIVATE assimp::assimp PkgConfig::IPOPT Threads::Threads)
+  PRIVATE assimp::assimp PkgConfig::IPOPT Threads::Threads ${CMAKE_DL_LIBS})
 dhsim_warnings(dhsim_engine)

@@ -16,7 +16,7 @@ endif()
 function(dhsim_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} dhsim_test_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     DHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DHSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -24,6 +24,12 @@ function(dhsim_add_test name)
   dhsim_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${DHSIM_TEST_TIMEOUT_S})
 endfunction()
+
+# The test programs' main: GoogleTest on the BLAS kernels dhsim runs with.
+add_library(dhsim_test_main STATIC reproducible_test_main.cpp)
+target_include_directories(dhsim_test_main PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dhsim_test_main PUBLIC dhsim_engine GTest::gtest)
+dhsim_warnings(dhsim_test_main)
 
 # Models and fixtures shared by the test binaries.
 add_library(dhsim_test_support STATIC engine/builtin_avatars.cpp engine/test_models.cpp)

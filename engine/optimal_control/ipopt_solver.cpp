@@ -4,6 +4,7 @@
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <IpoptConfig.h>
 
 #include <algorithm>
 #include <chrono>
@@ -267,6 +268,8 @@ class TnlpAdapter : public Ipopt::TNLP {
 };
 
 }  // namespace
+
+std::string ipoptVersion() { return IPOPT_VERSION; }
 
 bool isInfeasibleStatus(const std::string& status) {
   return status == "Infeasible_Problem_Detected" || status == "Restoration_Failed";

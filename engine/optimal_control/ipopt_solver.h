@@ -34,11 +34,13 @@ struct IpoptOptions {
   /// times the estimate at every factorization; Ipopt enlarges it and refactors when MUMPS runs
   /// short). Measured on the 30-DOF, 101-point collocation KKT: 0.45 -> 0.32 s per iteration.
   int mumps_mem_percent = 30;
-  /// MUMPS fill-reducing ordering (ICNTL(7); Ipopt's default 7 lets MUMPS choose): 5 = METIS.
-  /// Measured on the 30-DOF lever with 20 Hermite–Simpson intervals: the search directions of 40
-  /// exact-Hessian iterations 25.5 -> 7.5 s (and 5.6 -> 0.06 s of system time), the
-  /// limited-memory solve 0.174 -> 0.135 s per iteration.
-  int mumps_pivot_order = 5;
+  /// MUMPS fill-reducing ordering (ICNTL(7)): 3 = SCOTCH, on one thread
+  /// (reproducible_linear_algebra.h). Debian's MUMPS has no METIS (5 falls back to SCOTCH).
+  /// Measured on the lever pull's first 40 iterations (30 DOFs, 20 Hermite–Simpson intervals,
+  /// exact Hessian): PORD (4) 8.4 s, SCOTCH 11.0 s, AMF (2) 16.6 s, AMD (0) 25.6 s. PORD is not
+  /// used: on the posture problem (a small dense Hessian) it stops the process ("no valid number
+  /// of stages in multisector").
+  int mumps_pivot_order = 3;
   /// Further Ipopt options by name (numbers, integers or strings as text), e.g.
   /// {"mu_strategy", "adaptive"}.
   std::map<std::string, std::string> extra;
@@ -68,6 +70,9 @@ struct IpoptResult {
 /// "Restoration_Failed": the restoration phase found no feasible point), as opposed to a solve cut
 /// short or failed numerically.
 bool isInfeasibleStatus(const std::string& status);
+
+/// The version of the Ipopt dhsim was built with ("3.11.9").
+std::string ipoptVersion();
 
 /// Solves `problem`. Never throws for a failed solve: it says so in the result (a non-finite
 /// number or an exception from a callback included: see invalid_number, callback_error). Throws

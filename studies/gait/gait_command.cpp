@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "engine/optimal_control/collocation.h"
+#include "engine/optimal_control/reproducible_linear_algebra.h"
 #include "engine/simulation/gltf_export.h"
 #include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
@@ -107,18 +108,20 @@ GaitSolve solveWithProgress(GaitSetup& setup, bool quiet, std::ostream& err) {
   });
 }
 
-/// How the guess was made and Ipopt's account of the solve in summary.json.
-void recordSolve(nlohmann::json& summary, const GaitSolve& solve) {
+/// How the guess was made and Ipopt's account of the solve in summary.json; the solves' wall-clock
+/// times in timing.json.
+void recordSolve(nlohmann::json& summary, nlohmann::json& timing, const GaitSolve& solve) {
   const engine::OcpSolution& solution = solve.solution;
   summary["guess"] = solve.guess;
   if (solve.guess_iterations > 0) {
     summary["guess_solve"] = {{"ipopt_status", solve.guess_status},
-                              {"iterations", solve.guess_iterations},
-                              {"solve_time_s", solve.guess_s}};
+                              {"iterations", solve.guess_iterations}};
+    timing["guess_solve_time_s"] = solve.guess_s;
   }
+  timing["solve_time_s"] = solution.wall_s;
+  summary["blas_kernels"] = engine::blasKernels();
   summary["ipopt_status"] = solution.status;
   summary["iterations"] = solution.iterations;
-  summary["solve_time_s"] = solution.wall_s;
   summary["objective"] = solution.objective;
   summary["goals"] = solution.goals;
   summary["max_constraint_violation"] = solution.max_constraint_violation;
@@ -154,7 +157,7 @@ GaitVerification replayStrides(const GaitSetup& setup, const engine::Trajectory&
 /// plots.
 void writeSolvedGait(ResultFolder& folder, const GaitSetup& setup,
                      const engine::OcpSolution& solution, bool quiet, nlohmann::json& summary,
-                     std::ostream& err) {
+                     const nlohmann::json& timing, std::ostream& err) {
   const GaitScenario& sc = setup.scenario;
   const engine::Trajectory stride = wholeStride(setup, solution.trajectory);
   const engine::Trajectory reactions = groundReactions(setup, stride);
@@ -174,8 +177,7 @@ void writeSolvedGait(ResultFolder& folder, const GaitSetup& setup,
                           fullPostures(setup, repeatedStrides(stride, sc.verification_strides)),
                           folder.path("motion.glb"));
   writeGaitPlots(folder, "", setup, stride, reactions);
-  folder.writeJson("summary.json", summary);
-  folder.commit();
+  folder.commitWithSummary(summary, timing);
 }
 
 }  // namespace
@@ -202,13 +204,13 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
           openReportedResultFolder(result_folder, o.out_dir, "dhsim gait", o.report, err))
     return code;
   ResultFolder& folder = *result_folder;
-  nlohmann::json summary;
+  nlohmann::json summary, timing;
   try {
     folder.copyFile(sc.source, "scenario.yaml");
     describeRun(summary, *setup);
     const GaitSolve solve = solveWithProgress(*setup, o.quiet, err);
     const engine::OcpSolution& solution = solve.solution;
-    recordSolve(summary, solve);
+    recordSolve(summary, timing, solve);
     if (!solution.success) {
       summary["status"] = "failed";
       summary["message"] = solution.message;
@@ -218,7 +220,7 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
       return 1;
     }
     summary["status"] = "solved";
-    writeSolvedGait(folder, *setup, solution, o.quiet, summary, err);
+    writeSolvedGait(folder, *setup, solution, o.quiet, summary, timing, err);
     out << summary.dump(2) << "\n";
     return 0;
   } catch (const std::exception& e) {

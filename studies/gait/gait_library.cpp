@@ -32,6 +32,7 @@ struct StoredEntry {
   bool found = false;
   std::string problem;  ///< "" when sound
   engine::OcpSolution solution;
+  bool warm_started = false;
 };
 
 StoredEntry readEntry(const fs::path& dir, const std::string& key) {
@@ -58,6 +59,7 @@ StoredEntry readEntry(const fs::path& dir, const std::string& key) {
     s.objective = j.at("objective").get<double>();
     s.max_constraint_violation = j.at("max_constraint_violation").get<double>();
     s.wall_s = j.at("solve_time_s").get<double>();
+    e.warm_started = j.at("warm_started").get<bool>();
     s.duration_s = j.at("duration_s").get<double>();
     for (const auto& [name, value] : j.at("goals").items()) s.goals[name] = value.get<double>();
     if (s.trajectory.numRows() < 2 || !(s.duration_s > 0.0))
@@ -68,7 +70,8 @@ StoredEntry readEntry(const fs::path& dir, const std::string& key) {
   return e;
 }
 
-void writeEntry(const fs::path& dir, const std::string& key, const engine::OcpSolution& s) {
+void writeEntry(const fs::path& dir, const std::string& key, const engine::OcpSolution& s,
+                bool warm_started) {
   static std::atomic<int> counter{0};
   const fs::path tmp =
       dir.parent_path() / (".tmp-" + dir.filename().string() + "-" + std::to_string(::getpid()) +
@@ -89,6 +92,7 @@ void writeEntry(const fs::path& dir, const std::string& key, const engine::OcpSo
   j["objective"] = s.objective;
   j["max_constraint_violation"] = s.max_constraint_violation;
   j["solve_time_s"] = s.wall_s;
+  j["warm_started"] = warm_started;
   j["duration_s"] = s.duration_s;
   j["goals"] = s.goals;
   {
@@ -131,6 +135,29 @@ engine::Trajectory neighbourGuess(const GaitSetup& setup, const engine::OcpSolut
   return carriedOverGuess(setup.problem.initial_guess, motion);
 }
 
+bool usableWarmStart(const engine::OcpSolution* warm_start) {
+  return warm_start && warm_start->success && !warm_start->trajectory.columns().empty();
+}
+
+/// The key of the entry of `sc` solved from `warm_start`: gaitSolutionKey() and the digest of the
+/// neighbour's solution bit for bit (columns, times, values and duration), so that a gait solved
+/// from one neighbour is never taken for one solved from another or from the built-in guess.
+std::string entryKey(const GaitScenario& sc, const engine::OcpSolution* warm_start) {
+  std::string key = gaitSolutionKey(sc);
+  if (!usableWarmStart(warm_start)) return key + "warm_start: none\n";
+  const engine::Trajectory& t = warm_start->trajectory;
+  std::string bytes;
+  auto put = [&bytes](double v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  for (const std::string& column : t.columns()) bytes += column + "\n";
+  put(warm_start->duration_s);
+  for (int r = 0; r < t.numRows(); ++r) {
+    put(t.time_s()[r]);
+    const Eigen::VectorXd row = t.row(r);
+    for (int c = 0; c < row.size(); ++c) put(row[c]);
+  }
+  return key + "warm_start: " + contentHash(bytes) + "\n";
+}
+
 }  // namespace
 
 double quantizedStrengthScale(double capacity, double step) {
@@ -149,10 +176,11 @@ std::string GaitLibrary::defaultFolder() {
 }
 
 std::optional<engine::OcpSolution> GaitLibrary::stored(const GaitScenario& sc,
+                                                       const engine::OcpSolution* warm_start,
                                                        std::string* problem) const {
   if (problem) problem->clear();
   if (folder_.empty()) return std::nullopt;
-  const std::string key = gaitSolutionKey(sc);
+  const std::string key = entryKey(sc, warm_start);
   StoredEntry entry = readEntry(fs::path(folder_) / contentHash(key), key);
   if (problem) *problem = entry.problem;
   if (!entry.found || !entry.problem.empty()) return std::nullopt;
@@ -161,7 +189,7 @@ std::optional<engine::OcpSolution> GaitLibrary::stored(const GaitScenario& sc,
 
 LibraryGait GaitLibrary::gait(const GaitScenario& sc, const engine::OcpSolution* warm_start,
                               const std::function<void(const std::string&)>& on_stage) {
-  const std::string key = gaitSolutionKey(sc);
+  const std::string key = entryKey(sc, warm_start);
   const fs::path dir = folder_.empty() ? fs::path() : fs::path(folder_) / contentHash(key);
   LibraryGait out;
   if (!folder_.empty()) {
@@ -170,6 +198,7 @@ LibraryGait GaitLibrary::gait(const GaitScenario& sc, const engine::OcpSolution*
       ++hits_;
       out.solution = std::move(stored.solution);
       out.cache_hit = true;
+      out.warm_started = stored.warm_started;
       return out;
     }
     out.rejected_entry = stored.problem;
@@ -178,12 +207,12 @@ LibraryGait GaitLibrary::gait(const GaitScenario& sc, const engine::OcpSolution*
   GaitSetup setup = buildGait(sc);
   const engine::CollocationOptions options = gaitSolverOptions(sc);
   ++solves_;
-  if (warm_start && warm_start->success && !warm_start->trajectory.columns().empty()) {
+  if (usableWarmStart(warm_start)) {
     setup.problem.initial_guess = neighbourGuess(setup, *warm_start);
     setup.problem.duration_s = std::clamp(warm_start->duration_s, setup.problem.min_duration_s,
                                           setup.problem.max_duration_s);
     if (on_stage) on_stage("gait (from a neighbouring gait)");
-    engine::CollocationOptions warm = options;
+    engine::CollocationOptions warm = warmStartOptions(options);
     warm.ipopt.max_iterations = std::min(warm.ipopt.max_iterations, kWarmStartMaxIterations);
     out.solution = engine::solveCollocation(*setup.avatar, setup.problem, warm);
     out.warm_started = true;
@@ -201,7 +230,7 @@ LibraryGait GaitLibrary::gait(const GaitScenario& sc, const engine::OcpSolution*
   }
   if (out.solution.success && !folder_.empty()) {
     fs::create_directories(folder_);
-    writeEntry(dir, key, out.solution);
+    writeEntry(dir, key, out.solution, out.warm_started);
   }
   return out;
 }

@@ -3,7 +3,8 @@
 // speed, grade, terrain, load, strength, mesh, solver) reuses the solution instead of solving
 // again, and a new condition starts from a solved neighbour.
 //
-// One folder per condition, named by the digest of gaitSolutionKey(): key.txt (the key in full:
+// One folder per condition, named by the digest of its key: gaitSolutionKey() and the gait it was
+// warm-started from (none, or the digest of that solution). key.txt (the key in full:
 // a digest collision is detected, not trusted), solution.csv (the collocation solution, SI units,
 // bit-exact when read back) and entry.json (the solve's status, iterations and time, and the
 // digests of key.txt and solution.csv). An entry is written to a temporary folder and renamed into
@@ -30,7 +31,9 @@ double quantizedStrengthScale(double capacity, double step);
 struct LibraryGait {
   engine::OcpSolution solution;  ///< as the solve returned it (wall_s: of that solve)
   bool cache_hit = false;
-  bool warm_started = false;  ///< solved from a neighbouring gait instead of the built-in guess
+  /// Solved from a neighbouring gait instead of the built-in guess (a stored gait: when it was
+  /// solved).
+  bool warm_started = false;
   /// Why a stored entry was not used ("" when none was found or it was used).
   std::string rejected_entry;
 };
@@ -50,9 +53,11 @@ class GaitLibrary {
   LibraryGait gait(const GaitScenario& sc, const engine::OcpSolution* warm_start = nullptr,
                    const std::function<void(const std::string& stage)>& on_stage = {});
 
-  /// The stored solution of `sc`, or none; `problem` (when given) is told why a stored entry
-  /// cannot be used ("" when there is none or it is sound). Does not count as a hit.
+  /// The stored solution of `sc` solved from `warm_start` (as gait() was given it), or none;
+  /// `problem` (when given) is told why a stored entry cannot be used ("" when there is none or
+  /// it is sound). Does not count as a hit.
   std::optional<engine::OcpSolution> stored(const GaitScenario& sc,
+                                            const engine::OcpSolution* warm_start = nullptr,
                                             std::string* problem = nullptr) const;
 
   const std::string& folder() const { return folder_; }

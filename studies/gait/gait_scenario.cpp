@@ -5,11 +5,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/optimal_control/ipopt_solver.h"
+#include "engine/optimal_control/reproducible_linear_algebra.h"
 #include "models/avatar_description.h"
 #include "models/joint_strength.h"
 #include "physiology/joint_group.h"
 #include "studies/common/content_hash.h"
 #include "studies/common/scenario_fields.h"
+#include "studies/gait/gait_code_digest.h"
 
 namespace dhsim::studies {
 namespace {
@@ -138,12 +141,12 @@ void checkGaitScenario(const GaitScenario& sc, const std::string& field_prefix) 
 }
 
 std::string gaitSolutionKey(const GaitScenario& sc) {
-  // Version 1: the problem of gait_problem.h as of the march study (strength_scale added).
-  constexpr int kFormulationVersion = 1;
   std::ostringstream os;
   os.precision(17);
   auto line = [&os](const char* key, const auto& value) { os << key << ": " << value << "\n"; };
-  line("formulation", kFormulationVersion);
+  line("code", kGaitCodeDigest);
+  line("ipopt", engine::ipoptVersion());
+  line("blas", engine::blasKernels());
   const std::string avatar_file =
       sc.avatar.model_path.value_or(models::builtinAvatarPath(sc.avatar.hands));
   line("avatar_file", contentHash(fileBytes(avatar_file)));
@@ -181,9 +184,6 @@ std::string gaitSolutionKey(const GaitScenario& sc) {
   line("tolerance", sc.solver.tolerance);
   line("constraint_tolerance", sc.solver.constraint_tolerance);
   line("exact_hessian", sc.solver.exact_hessian);
-  // Two collocation threads have led the sagittal gait to another optimum than one (1,212
-  // against 1,135 iterations): the thread count is part of the condition.
-  line("threads", sc.solver.threads);
   line("physical_scaling", sc.physical_scaling);
   for (const auto& [option, value] : sc.solver.ipopt_options)
     os << "ipopt." << option << ": " << value << "\n";

@@ -124,9 +124,10 @@ GaitScenario loadGaitScenario(const std::string& path_or_name);
 
 /// Everything of the scenario that changes its solution, as canonical text (one "key: value"
 /// line each, numbers with 17 significant digits), together with a fingerprint of the built-in
-/// avatar and strength files and the version of the problem's formulation: two scenarios with the
-/// same key have the same gait. Leaves out the name, the source, the verification settings and the
-/// wall-clock limit.
+/// avatar and strength files, the digest of the code that defines the problem (made by the build),
+/// Ipopt's version and the BLAS kernels: two scenarios with the same key have the same gait, byte
+/// for byte. Leaves out the name, the source, the verification settings, the wall-clock limit and
+/// the collocation threads (which do not change the solution, tested).
 std::string gaitSolutionKey(const GaitScenario& sc);
 
 /// Checks the values the command line may override (speed, load, grade, terrain), naming

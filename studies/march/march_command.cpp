@@ -144,8 +144,6 @@ nlohmann::json summarize(const MarchScenario& sc, const MarchResult& r) {
   for (int g = 0; g < kNumJointGroups; ++g)
     residual[physiology::toString(kAllJointGroups[g])] = min_residual[g];
   j["min_residual_capacity"] = residual;
-  j["gait_solves"] = r.gait_solves;
-  j["cache_hits"] = r.cache_hits;
   j["gaits"] = r.gaits.size();
   if (!r.gaits.empty()) {
     j["cadence_first"] = r.gaits.front().cadence_steps_min;
@@ -286,11 +284,9 @@ void writeGaits(const MarchResult& r, ResultFolder& folder, const MarchCommandOp
     j["load_kg"] = g.scenario.load_kg;
     j["strength_scale"] = g.scenario.strength_scale;
     j["first_used_s"] = g.first_used_s;
-    j["cache_hit"] = g.cache_hit;
     j["warm_started"] = g.warm_started;
     j["ipopt_status"] = g.solution.status;
     j["iterations"] = g.solution.iterations;
-    j["solve_time_s"] = g.solution.wall_s;
     j["metabolic_rate_W"] = g.metabolic_rate_W;
     j["pandolf_rate_W"] = g.pandolf_rate_W;
     nlohmann::json mean = nlohmann::json::object(), peak = nlohmann::json::object(),
@@ -408,7 +404,17 @@ int runMarchCommand(const MarchCommandOptions& o, std::ostream& out, std::ostrea
     const std::vector<MotionSegment> stretches = writeMotion(result, folder);
     summary = summarize(sc, result);
     summary["motion"] = motionJson(stretches);
-    folder.commitWithSummary(summary, {{"wall_s", wall_s}, {"gait_solve_s", result.gait_solve_s}});
+    // What the gait library held decides how much was solved, not what: the solves and hits and
+    // their times go with the wall clock into timing.json, so that summary.json is the same from a
+    // cold or a warm library.
+    nlohmann::json gait_timing = nlohmann::json::array();
+    for (const MarchGait& g : result.gaits)
+      gait_timing.push_back({{"cache_hit", g.cache_hit}, {"solve_time_s", g.solution.wall_s}});
+    folder.commitWithSummary(summary, {{"wall_s", wall_s},
+                                       {"gait_solve_s", result.gait_solve_s},
+                                       {"gait_solves", result.gait_solves},
+                                       {"cache_hits", result.cache_hits},
+                                       {"gaits", gait_timing}});
 
     char line[400];
     std::snprintf(

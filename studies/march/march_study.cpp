@@ -307,7 +307,7 @@ class March {
     m.warm_started = found.warm_started;
     m.rejected_entry = found.rejected_entry;
     m.first_used_s = t_s_;
-    event(found.cache_hit ? "gait_from_library" : "gait_solved",
+    event("gait",
           fixedText(speed, 2) + " m/s, " + fixedText(m.cadence_steps_min, 1) + " steps/min, " +
               fixedText(m.metabolic_rate_W, 0) + " W");
     progress("  " + std::string(found.cache_hit ? "from the library" : "solved") + ": " +

@@ -83,7 +83,7 @@ struct MarchSample {
 };
 
 /// Something that happened: a physiology limit entered ("core_temperature", ...), a gait solve
-/// ("gait_solved", "gait_from_library"), a rest, a drink, the end ("end").
+/// ("gait": a new gait, solved or from the library alike), a rest, a drink, the end ("end").
 struct MarchEvent {
   std::string name;
   double t_s = 0.0;

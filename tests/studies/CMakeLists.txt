@@ -68,8 +68,7 @@ set_tests_properties(study_result.verify PROPERTIES FIXTURES_REQUIRED lever_resu
   FIXTURES_SETUP study_results TIMEOUT ${DHSIM_TEST_TIMEOUT_S})
 
 add_executable(dhsim_summary_units_check report/summary_units_check.cpp)
-target_link_libraries(dhsim_summary_units_check PRIVATE dhsim_studies_report GTest::gtest
-  GTest::gtest_main)
+target_link_libraries(dhsim_summary_units_check PRIVATE dhsim_studies_report dhsim_test_main)
 dhsim_warnings(dhsim_summary_units_check)
 add_test(NAME summary_units_check COMMAND dhsim_summary_units_check)
 set_tests_properties(summary_units_check PROPERTIES FIXTURES_REQUIRED study_results

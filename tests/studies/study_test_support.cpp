@@ -23,8 +23,9 @@ CommandRun runShell(const std::string& cmd) {
 
 }  // namespace
 
-CommandRun runDhsim(const std::string& args, const std::string& redirect) {
-  return runShell(std::string(DHSIM_BINARY_DIR) + "/bin/dhsim " + args + " " + redirect);
+CommandRun runDhsim(const std::string& args, const std::string& redirect,
+                    const std::string& environment) {
+  return runShell(environment + " " + DHSIM_BINARY_DIR + "/bin/dhsim " + args + " " + redirect);
 }
 
 CommandRun runDhsimOnMpi(int ranks, const std::string& args) {

@@ -13,8 +13,9 @@ struct CommandRun {
 };
 
 /// Runs `build/bin/dhsim args`; `redirect` chooses what is captured ("2>&1": both streams,
-/// "2>/dev/null": stdout only).
-CommandRun runDhsim(const std::string& args, const std::string& redirect = "2>&1");
+/// "2>/dev/null": stdout only); `environment` is put before the command ("NAME=value ...").
+CommandRun runDhsim(const std::string& args, const std::string& redirect = "2>&1",
+                    const std::string& environment = "");
 
 /// Runs `mpiexec --oversubscribe -np ranks build/bin/dhsim args` (allowed to run as root, as CI
 /// does; AddressSanitizer's leak check off, see the definition), both streams captured.

@@ -162,9 +162,9 @@ TEST(GaitCommand, SagittalWalkIsPeriodicCarriesTheWeightAndAlternatesTheFeet) {
   const nlohmann::json s = readJson(out / "summary.json");
   EXPECT_EQ(s["status"], "solved");
   EXPECT_EQ(s["free_dofs"], 9);
+  EXPECT_TRUE(readJson(out / "timing.json").contains("solve_time_s"));
   for (const char* key : {"ipopt_status",
                           "iterations",
-                          "solve_time_s",
                           "speed_m_s",
                           "load_kg",
                           "grade_pct",
@@ -250,6 +250,42 @@ TEST(GaitCommand, SagittalWalkIsPeriodicCarriesTheWeightAndAlternatesTheFeet) {
   EXPECT_GT(s["stance_pct"].get<double>(), 50.0);
   EXPECT_LT(s["stance_pct"].get<double>(), 75.0);
   EXPECT_GT(s["double_support_pct"].get<double>(), 0.0);
+}
+
+std::string fileBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The same inputs give the same result, byte for byte, in fresh processes: with and without
+// progress lines and the report, with one collocation thread or two, and with the heap laid out
+// differently (glibc's top padding moves every later allocation; its perturbation fills them).
+TEST(GaitCommand, SameInputsGiveTheSameBytes) {
+  const auto dir = freshDir("same_bytes");
+  std::filesystem::create_directories(dir / "one");
+  std::filesystem::create_directories(dir / "two");
+  const std::string one = sagittalScenario(dir / "one", "{threads: 1}");
+  const std::string two = sagittalScenario(dir / "two", "{threads: 2}");
+  struct Run {
+    std::string scenario, flags, environment;
+  };
+  const Run runs[] = {{one, "--quiet", "MALLOC_TOP_PAD_=0"},
+                      {two, "--no-report", "MALLOC_TOP_PAD_=1048576 MALLOC_PERTURB_=85"},
+                      {one, "", "MALLOC_TOP_PAD_=3000000"}};
+  std::vector<std::filesystem::path> outs;
+  for (const Run& r : runs) {
+    outs.push_back(dir / ("out" + std::to_string(outs.size())));
+    const CommandRun run = dhsim::test::runDhsim(
+        "gait " + r.flags + " --scenario " + r.scenario + " --out " + outs.back().string(), "2>&1",
+        r.environment);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  for (const char* file : {"solution.sto", "grf.sto", "metabolic.sto", "summary.json"}) {
+    const std::string first = fileBytes(outs[0] / file);
+    ASSERT_FALSE(first.empty()) << file;
+    for (size_t k = 1; k < outs.size(); ++k)
+      EXPECT_TRUE(fileBytes(outs[k] / file) == first) << file << " of run " << k;
+  }
 }
 
 TEST(GaitCommand, ASolveCutShortIsASealedFailureNamingTheWorstConstraint) {

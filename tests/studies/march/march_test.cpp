@@ -123,11 +123,11 @@ TEST(GaitLibrary, AHitIsTheStoredSolveAndADamagedEntryIsSolvedAgain) {
   const int tx = t.findColumn("q/pelvis_tx");
   EXPECT_NEAR(t.value(t.numRows() - 1, tx) - t.value(0, tx), 1.3 * fresh.solution.duration_s, 1e-6);
 
-  // The key: every condition that changes the gait, the thread count included, but not the
-  // replay's settings.
+  // The key: every condition that changes the gait, but not the replay's settings nor the thread
+  // count (which does not change the solution: GaitCommand.SameInputsGiveTheSameBytes).
   GaitScenario threads = g, replay = g;
   threads.solver.threads = 2;
-  EXPECT_NE(gaitSolutionKey(threads), gaitSolutionKey(g));
+  EXPECT_EQ(gaitSolutionKey(threads), gaitSolutionKey(g));
   replay.verification_strides = 3;
   EXPECT_EQ(gaitSolutionKey(replay), gaitSolutionKey(g));
   GaitScenario faster = g;
@@ -145,7 +145,7 @@ TEST(GaitLibrary, AHitIsTheStoredSolveAndADamagedEntryIsSolvedAgain) {
                     json = (entry / "entry.json").string();
   auto damaged = [&](const char* expected) {
     std::string problem;
-    EXPECT_FALSE(library.stored(g, &problem)) << expected;
+    EXPECT_FALSE(library.stored(g, nullptr, &problem)) << expected;
     EXPECT_NE(problem.find(expected), std::string::npos) << problem;
   };
   fs::copy_file(csv, csv + ".good");
@@ -258,7 +258,7 @@ TEST(MarchStudy, AWeakPersonsMarchEndsByStrengthWhereAStrongOneCompletes) {
   int strong_gaits = 0;
   for (const MarchEvent& e : strong.events)
     strong_gaits +=
-        e.t_s <= weak.end_s && (e.name == "gait_solved" || e.name == "gait_from_library");
+        e.t_s <= weak.end_s && e.name == "gait";
   EXPECT_LT(strong_gaits, weak.gait_solves);
   double weak_hip = 1.0, strong_hip = 1.0;
   for (const MarchSample& s : weak.samples)
