@@ -6,6 +6,7 @@ add_library(dhsim_engine
   multibody/dual_inverse_dynamics_derivatives.cpp
   multibody/external_load_force.cpp
   multibody/ground_contact.cpp
+  multibody/inverse_dynamics_curvature.cpp
   multibody/inverse_dynamics_derivatives.cpp
   multibody/joint_actuator_force.cpp
   multibody/multibody_twin.cpp

@@ -5,6 +5,7 @@ dhsim_add_test(dhsim_engine_tests
     multibody/avatar_system_test.cpp
     multibody/dh_reference.cpp
     multibody/dual_test.cpp
+    multibody/inverse_dynamics_curvature_test.cpp
     multibody/multibody_twin_test.cpp
     simulation/forward_simulation_test.cpp
     simulation/gltf_export_test.cpp
