@@ -27,8 +27,8 @@ enum class DynamicsJacobian {
 struct CollocationOptions {
   IpoptOptions ipopt;
   DynamicsJacobian dynamics_jacobian = DynamicsJacobian::Exact;
-  /// Give Ipopt the Hessian of the Lagrangian (the dynamics rows' by central differences of the
-  /// twin's exact first derivatives, exact goals and kinematics; a free duration's row by
+  /// Give Ipopt the Hessian of the Lagrangian (the dynamics rows' from the twin's analytic second
+  /// derivatives, exact goals and kinematics; a free duration's row by
   /// differences in T of the Lagrangian's gradient) instead of its limited-memory approximation.
   bool exact_hessian = false;
   /// Scale the NLP by the physics instead of Ipopt's gradient-based scaling: each variable and row

@@ -112,8 +112,8 @@ Eigen::VectorXd CollocationNlp::massTimes(Workspace& w, const double* lambda) co
 void CollocationNlp::dynamicsCurvature(Workspace& w, const double* x, int p, double T,
                                        const double* lambda) {
   if (std::all_of(lambda, lambda + nf_, [](double l) { return l == 0.0; })) return;
-  if (w.derivatives) {
-    differencedExactCurvature(w, x, p, T, lambda);
+  if (w.curvature) {
+    exactCurvature(w, x, p, T, lambda);
     return;
   }
   loadPoint(w, x, p, T);
@@ -185,40 +185,22 @@ void CollocationNlp::dynamicsCurvature(Workspace& w, const double* x, int p, dou
   }
 }
 
-void CollocationNlp::differencedExactCurvature(Workspace& w, const double* x, int p, double T,
-                                               const double* lambda) const {
+void CollocationNlp::exactCurvature(Workspace& w, const double* x, int p, double T,
+                                    const double* lambda) const {
   loadVariables(w, x, p, T);
   twin_.externalLoadsAt(w.t_s, w.loads);
-  const int n2 = 2 * nf_;
-  auto gradient = [&](Eigen::VectorXd& out) {
-    w.derivatives->compute(w.q_full, w.u_full, w.udot_full, w.loads);
-    const Eigen::MatrixXd& by_q = w.derivatives->tauByQ();
-    const Eigen::MatrixXd& by_u = w.derivatives->tauByU();
-    const Eigen::MatrixXd& mass = w.derivatives->massMatrix();
-    out.setZero(3 * nf_);
-    for (int c = 0; c < nf_; ++c) {
-      for (int r = 0; r < nf_; ++r) {
-        out[c] += lambda[r] * by_q(free_[r], free_[c]);
-        out[nf_ + c] += lambda[r] * by_u(free_[r], free_[c]);
-        out[n2 + c] += lambda[r] * mass(free_[r], free_[c]);
-      }
-    }
-  };
-  Eigen::VectorXd plus, minus;
-  Eigen::MatrixXd h(n2, n2);
-  for (int a = 0; a < n2; ++a) {
-    double& v = a < nf_ ? w.q_full[free_[a]] : w.u_full[free_[a - nf_]];
-    const double v0 = v, step = 1e-5 * (1.0 + std::abs(v0));
-    v = v0 + step;
-    gradient(plus);
-    v = v0 - step;
-    gradient(minus);
-    v = v0;
-    const Eigen::VectorXd column = (plus - minus) / (2.0 * step);
-    h.col(a) = column.head(n2);
-    if (a < nf_) w.hessian.udot_q.col(a) = column.tail(nf_);
+  for (int i = 0; i < nf_; ++i) w.lambda_full[free_[i]] = lambda[i];
+  w.curvature->compute(w.q_full, w.u_full, w.udot_full, w.lambda_full, w.loads);
+  const Eigen::MatrixXd& h = w.curvature->hessian();
+  const Eigen::MatrixXd& m = w.curvature->massTimesLambdaByQ();
+  const int n = twin_.numDofs();
+  auto full = [&](int a) { return a < nf_ ? free_[a] : n + free_[a - nf_]; };
+  for (int b = 0; b < 2 * nf_; ++b) {
+    const int column = full(b);
+    for (int a = 0; a < 2 * nf_; ++a) w.hessian.qu(a, b) += h(full(a), column);
   }
-  w.hessian.qu += 0.5 * (h + h.transpose());
+  for (int i = 0; i < nf_; ++i)
+    for (int j = 0; j < nf_; ++j) w.hessian.udot_q(j, i) += m(free_[j], free_[i]);
 }
 
 void CollocationNlp::kinematicCurvature(Workspace& w, PointKinematics& k, int p, double T,

@@ -68,10 +68,10 @@ class CollocationNlp : public NlpProblem {
   /// free final time, the duration's whole row (T, j), j <= T.
   void hessianPattern(std::vector<int>& rows, std::vector<int>& cols) const override;
 
-  /// The Hessian of the Lagrangian. Dynamics rows: central differences of the twin's exact
-  /// gradient of lambda^T ID(q, u, udot) along q and u (with finite-difference Jacobians: second
-  /// differences of lambda^T ID, and differences of M(q) lambda for the udot x q block; ID is
-  /// linear in udot); the goals' closed forms; kinematic rows from the point and
+  /// The Hessian of the Lagrangian. Dynamics rows: the twin's analytic Hessian of
+  /// lambda^T ID(q, u, udot) by q and u and d(M(q)^T lambda) / d q for the udot x q block (ID is
+  /// linear in udot; with finite-difference Jacobians: second differences of lambda^T ID, and
+  /// differences of M(q) lambda); the goals' closed forms; kinematic rows from the point and
   /// angular Jacobians; the strength rows from the twin's exact second derivatives of the
   /// strength surfaces. The defects, periodicity and average speeds are linear at a fixed duration;
   /// a free duration's row comes from durationCurvature.
@@ -211,16 +211,15 @@ class CollocationNlp : public NlpProblem {
   /// The free rows and columns of M(q) lambda at the state loaded in w.
   Eigen::VectorXd massTimes(Workspace& w, const double* lambda) const;
 
-  /// Second forward differences of phi = lambda^T ID (the twin's) over (q, u) pairs (step
+  /// The dynamics rows' curvature at point p: exactCurvature with the twin's exact derivatives;
+  /// otherwise second forward differences of phi = lambda^T ID (the twin's) over (q, u) pairs (step
   /// 1e-5 (1 + |v|): the truncation error O(h) and the rounding error O(eps / h^2) balance); the
   /// Simbody state follows q for the mass matrix.
   void dynamicsCurvature(Workspace& w, const double* x, int p, double T, const double* lambda);
 
-  /// With the twin's exact first derivatives: central differences (step 1e-5 (1 + |v|), error
-  /// O(h^2) of an exact gradient) of the gradient of phi = lambda^T ID by the free q, u and udot,
-  /// along each free q and u.
-  void differencedExactCurvature(Workspace& w, const double* x, int p, double T,
-                                 const double* lambda) const;
+  /// With the twin's exact derivatives: the analytic Hessian of phi = lambda^T ID by the free q
+  /// and u and d(M^T lambda) / d q (InverseDynamicsCurvature), lambda zero on the held DOFs.
+  void exactCurvature(Workspace& w, const double* x, int p, double T, const double* lambda) const;
 
   /// sigma grad f + J^T lambda at x, leaving out the objective's derivative by the duration.
   void lagrangianGradient(const double* x, double sigma, const double* lambda, double* out);

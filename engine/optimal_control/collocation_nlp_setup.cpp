@@ -212,13 +212,16 @@ void CollocationNlp::setUpWorkspaces() {
     w.state = avatar_.makeState();
     avatar_.setActuatorsEnabled(w.state, false);
     w.twin = std::make_unique<TwinWorkspace<double>>(twin_);
-    if (options_.dynamics_jacobian == DynamicsJacobian::Exact)
+    if (options_.dynamics_jacobian == DynamicsJacobian::Exact) {
       w.derivatives = std::make_unique<InverseDynamicsDerivatives>(twin_);
+      w.curvature = std::make_unique<InverseDynamicsCurvature>(twin_);
+    }
     twin_.externalLoadsAt(0.0, w.loads);
     w.q_full = held_;
     w.u_full.setZero(model.numDofs());
     w.udot_full.setZero(model.numDofs());
     w.tau_full.setZero(model.numDofs());
+    w.lambda_full.setZero(model.numDofs());
     w.base.resize(nf_);
     w.plus.resize(nf_);
     w.minus.resize(nf_);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/multibody/inverse_dynamics_curvature.h"
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"
 #include "engine/multibody/twin_algorithms.h"
@@ -20,9 +21,11 @@ struct CollocationWorkspace {
   SimTK::State state;
   std::unique_ptr<TwinWorkspace<double>> twin;
   std::unique_ptr<InverseDynamicsDerivatives> derivatives;
+  std::unique_ptr<InverseDynamicsCurvature> curvature;  ///< with derivatives
   std::vector<TwinPointLoad> loads;
   Eigen::VectorXd q_full, u_full, udot_full, tau_full;
-  double t_s = 0.0;  ///< the loaded point's time
+  Eigen::VectorXd lambda_full;  ///< the dynamics rows' multipliers on every DOF (0 on held ones)
+  double t_s = 0.0;             ///< the loaded point's time
   std::vector<double> base, plus, minus, d_dT;
   Eigen::MatrixXd block_q, block_u, mass;
   PointHessian hessian;  ///< one point's block of the Hessian of the Lagrangian
