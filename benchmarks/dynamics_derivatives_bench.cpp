@@ -1,5 +1,6 @@
-// The differentiable twin's cost (issue table names): inverse dynamics alone, and tau with
-// d tau / d q, d tau / d u and M from a new state, for the 55-DOF avatar with twelve foot spheres
+// The differentiable twin's cost (issue table names): inverse dynamics alone, tau with
+// d tau / d q, d tau / d u and M from a new state, and the Hessian of lambda^T ID by (q, u) with
+// d(M^T lambda) / d q (multipliers 0.1), for the 55-DOF avatar with twelve foot spheres
 // (the lowest 4 mm into the floor) and passive joints; Simbody's inverse dynamics of the same
 // state for scale.
 
@@ -12,6 +13,7 @@
 
 #include "engine/multibody/avatar_system.h"
 #include "engine/multibody/dual_inverse_dynamics_derivatives.h"
+#include "engine/multibody/inverse_dynamics_curvature.h"
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"
 #include "models/avatar_scaling.h"
@@ -110,5 +112,18 @@ void BM_DualDynamicsDerivatives(benchmark::State& bm) {
 BENCHMARK(BM_DualDynamicsDerivatives)
     ->Name("DualDynamicsDerivatives/dof55")
     ->Unit(benchmark::kMicrosecond);
+
+void BM_DynamicsCurvature(benchmark::State& bm) {
+  TwinFixture f = makeTwinFixture();
+  engine::InverseDynamicsCurvature curvature(*f.twin);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(f.q.size(), 0.1);
+  int64_t i = 0;
+  for (auto _ : bm) {
+    f.q[0] += (i++ % 2 == 0) ? 1e-6 : -1e-6;
+    curvature.compute(f.q, f.u, f.udot, lambda);
+    benchmark::DoNotOptimize(curvature.hessian().data());
+  }
+}
+BENCHMARK(BM_DynamicsCurvature)->Name("DynamicsCurvature/dof55")->Unit(benchmark::kMicrosecond);
 
 }  // namespace

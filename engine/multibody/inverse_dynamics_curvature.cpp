@@ -220,7 +220,7 @@ void InverseDynamicsCurvature::addExternalCurvature(int frame, const Eigen::Vect
     j.head<3>() = pointVelocity(s, x);
     j.segment<6>(3) = crossMotion(s, v) - w_[k];
     j.segment<6>(9) = crossMotion(s, psi) - rho_[k];
-    h_xi_by_q_[a] = h * j;
+    h_xi_by_q_[a] = h.lazyProduct(j);
     // g . (d J_c / d q_k) = r . J_c: the point turns with the angular part of S_k, the motions with
     // S_k.
     Xi r;
@@ -228,7 +228,7 @@ void InverseDynamicsCurvature::addExternalCurvature(int frame, const Eigen::Vect
     r.segment<6>(3) = -crossForce(s, g.segment<6>(3));
     r.segment<6>(9) = -crossForce(s, g.segment<6>(9));
     t_[a] = h_xi_by_q_[a] + r;
-    h_vv_s_[a] = h.block<6, 6>(3, 3) * s;
+    h_vv_s_[a] = h.block<6, 6>(3, 3).lazyProduct(s);
     gradient_[k] += g.dot(j);
     gradient_[n + k] += g.segment<6>(3).dot(s);
   }
@@ -299,8 +299,9 @@ void InverseDynamicsCurvature::addContactCurvature() {
     h_z.topLeftCorner<4, 4>() = h_eta;
     h_z.block<4, 3>(0, 4) = -f_eta.transpose();
     h_z.block<3, 4>(4, 0) = -f_eta;
-    const Xi g = z_xi.transpose() * e_z;
-    XiMatrix h = z_xi.transpose() * h_z * z_xi;
+    const Xi g = z_xi.transpose().lazyProduct(e_z);
+    const Eigen::Matrix<double, 7, 15> hz_zxi = h_z.lazyProduct(z_xi);
+    XiMatrix h = z_xi.transpose().lazyProduct(hz_zxi);
     // The z's own curvature: v_x and psi_x are bilinear in (angular velocity, p).
     const Eigen::Matrix3d by_v = -crossMatrix(e_z.segment<3>(1)) * D;
     const Eigen::Matrix3d by_psi = -crossMatrix(e_z.tail<3>()) * D;

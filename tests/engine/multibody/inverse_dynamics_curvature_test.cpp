@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -19,6 +21,19 @@
 #include "engine/multibody/multibody_twin.h"
 #include "tests/engine/builtin_avatars.h"
 #include "tests/engine/optimal_control/collocation_fixtures.h"
+
+// Counts heap allocations while enabled, to check that compute() allocates nothing: malloc itself
+// is interposed (glibc's __libc_malloc underneath), since Eigen allocates with malloc and operator
+// new calls it too.
+extern "C" void* __libc_malloc(std::size_t size);
+namespace {
+bool g_count_allocations = false;
+long g_allocations = 0;
+}  // namespace
+extern "C" void* malloc(std::size_t size) {
+  if (g_count_allocations) ++g_allocations;
+  return __libc_malloc(size);
+}
 
 namespace dhsim::engine {
 namespace {
@@ -268,6 +283,27 @@ TEST_P(InverseDynamicsCurvatureTest, ComparisonDetectsMissingContactAndWrongMult
   EXPECT_GT(wrong_mass, 100.0 * kTolerance);
   RecordProperty("wrong_multiplier_error", scientific(wrong_hessian));
   RecordProperty("wrong_multiplier_mass_error", scientific(wrong_mass));
+}
+
+TEST_P(InverseDynamicsCurvatureTest, ComputeDoesNotAllocate) {
+  const auto avatar = fullSystem(GetParam());
+  const MultibodyTwin twin(*avatar);
+  InverseDynamicsCurvature curvature(twin);
+  std::mt19937 rng(3);
+  const RandomState s = randomState(*avatar, twin, rng);
+  const std::vector<TwinPointLoad> loads = twin.externalLoadsAt(s.t_s);
+  g_allocations = 0;
+  g_count_allocations = true;
+  curvature.compute(s.q, s.u, s.udot, s.lambda, loads);
+  g_count_allocations = false;
+  EXPECT_EQ(g_allocations, 0);
+  // The counter sees Eigen's allocations and operator new's.
+  g_count_allocations = true;
+  const Eigen::VectorXd copy = s.lambda;
+  const auto boxed = std::make_unique<double>(1.0);
+  g_count_allocations = false;
+  EXPECT_EQ(g_allocations, 2);
+  EXPECT_EQ(copy.size(), s.lambda.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltinAvatars, InverseDynamicsCurvatureTest,
