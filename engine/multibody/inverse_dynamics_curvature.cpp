@@ -52,6 +52,11 @@ InverseDynamicsCurvature::InverseDynamicsCurvature(const MultibodyTwin& twin)
   for (auto* m : {&inertia_, &bias_, &psi_bias_}) m->resize(nf);
   for (auto* v : {&axis_, &w_, &rho_, &e_, &a1_, &a2_, &a3_, &ns_, &c1_, &d1_, &d2_, &is_, &zr_})
     v->resize(n);
+  body_gradient_.assign(nf, BodyXi::Zero());
+  body_hessian_.assign(nf, BodyXiMatrix::Zero());
+  point_moment_.assign(nf, Eigen::Matrix3d::Zero());
+  is_touched_.assign(nf, 0);
+  touched_.reserve(nf);
   xi_by_q_.resize(longest);
   t_.resize(longest);
   h_xi_by_q_.resize(longest);
@@ -76,6 +81,8 @@ void InverseDynamicsCurvature::compute(const Eigen::VectorXd& q, const Eigen::Ve
   addRigidBodyCurvature();
   addContactCurvature();
   addPointLoadCurvature(loads);
+  for (int frame : touched_) addExternalCurvature(frame);
+  touched_.clear();
   addPassiveCurvature(q, u, lambda);
 }
 
@@ -206,31 +213,61 @@ void InverseDynamicsCurvature::addRigidBodyCurvature() {
   }
 }
 
-void InverseDynamicsCurvature::addExternalCurvature(int frame, const Eigen::Vector3d& x,
-                                                    const Xi& g, const XiMatrix& h) {
+void InverseDynamicsCurvature::addExternalTerm(int frame, const Eigen::Vector3d& x, const Xi& g,
+                                               const XiMatrix& h) {
+  if (!is_touched_[frame]) {
+    is_touched_[frame] = 1;
+    touched_.push_back(frame);
+  }
+  // The point's motion along q_k is A S_k, A = [-[x]x, 1]: xi = T xi_body, T = diag(A, 1, 1).
+  Eigen::Matrix<double, 3, 6> A;
+  A << -crossMatrix(x), Eigen::Matrix3d::Identity();
+  BodyXi& gb = body_gradient_[frame];
+  gb.head<3>() += x.cross(g.head<3>());
+  gb.segment<3>(3) += g.head<3>();
+  gb.tail<12>() += g.tail<12>();
+  BodyXiMatrix& hb = body_hessian_[frame];
+  const Eigen::Matrix<double, 3, 12> h_x_rest = h.topRightCorner<3, 12>();
+  const Eigen::Matrix<double, 6, 12> a_h = A.transpose().lazyProduct(h_x_rest);
+  const Eigen::Matrix<double, 3, 6> h_a = h.topLeftCorner<3, 3>().lazyProduct(A);
+  hb.topLeftCorner<6, 6>() += A.transpose().lazyProduct(h_a);
+  hb.topRightCorner<6, 12>() += a_h;
+  hb.bottomLeftCorner<12, 6>() += a_h.transpose();
+  hb.bottomRightCorner<12, 12>() += h.bottomRightCorner<12, 12>();
+  point_moment_[frame] += x * g.head<3>().transpose();
+}
+
+void InverseDynamicsCurvature::addExternalCurvature(int frame) {
   const int n = twin_.numDofs();
   const std::vector<int>& path = path_[frame];
   const int length = static_cast<int>(path.size());
   const SpatialVector& v = velocity_[frame];
   const SpatialVector& psi = psi_[frame];
+  const BodyXi& g = body_gradient_[frame];
+  const BodyXiMatrix& h = body_hessian_[frame];
+  // The points' own curvature g_x . (w_i x (S_k at x)) = S_i^T Q S_k for i on the path to k:
+  // Q = [[-tr(P) 1 + P, -[sum g_x]x], [0, 0]], P = sum x g_x^T.
+  const Eigen::Matrix3d& P = point_moment_[frame];
+  const Eigen::Matrix3d q_ww_t = P.transpose() - P.trace() * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d g_x = g.segment<3>(3);
   for (int a = 0; a < length; ++a) {
     const int k = path[a];
     const SpatialVector& s = axis_[k];
-    Xi& j = xi_by_q_[a];
-    j.head<3>() = pointVelocity(s, x);
-    j.segment<6>(3) = crossMotion(s, v) - w_[k];
-    j.segment<6>(9) = crossMotion(s, psi) - rho_[k];
+    BodyXi& j = xi_by_q_[a];
+    j.head<6>() = s;
+    j.segment<6>(6) = crossMotion(s, v) - w_[k];
+    j.segment<6>(12) = crossMotion(s, psi) - rho_[k];
     h_xi_by_q_[a] = h.lazyProduct(j);
-    // g . (d J_c / d q_k) = r . J_c: the point turns with the angular part of S_k, the motions with
-    // S_k.
-    Xi r;
-    r.head<3>() = -s.head<3>().cross(g.head<3>());
-    r.segment<6>(3) = -crossForce(s, g.segment<6>(3));
-    r.segment<6>(9) = -crossForce(s, g.segment<6>(9));
+    // g . (d J_c / d q_k) = r . J_c: the motions turn with S_k, the points as above.
+    BodyXi r;
+    r.head<3>() = q_ww_t * s.head<3>();
+    r.segment<3>(3) = g_x.cross(s.head<3>());
+    r.segment<6>(6) = -crossForce(s, g.segment<6>(6));
+    r.segment<6>(12) = -crossForce(s, g.segment<6>(12));
     t_[a] = h_xi_by_q_[a] + r;
-    h_vv_s_[a] = h.block<6, 6>(3, 3).lazyProduct(s);
+    h_vv_s_[a] = h.block<6, 6>(6, 6).lazyProduct(s);
     gradient_[k] += g.dot(j);
-    gradient_[n + k] += g.segment<6>(3).dot(s);
+    gradient_[n + k] += g.segment<6>(6).dot(s);
   }
   for (int c = 0; c < length; ++c) {
     const int k = path[c];
@@ -238,7 +275,7 @@ void InverseDynamicsCurvature::addExternalCurvature(int frame, const Eigen::Vect
     for (int a = 0; a < length; ++a) {
       const int j = path[a];
       // q of j, u of k; for j above k, K_k turns with q_j too.
-      const double qu = s_k.dot(a < c ? t_[a].segment<6>(3) : h_xi_by_q_[a].segment<6>(3));
+      const double qu = s_k.dot(a < c ? t_[a].segment<6>(6) : h_xi_by_q_[a].segment<6>(6));
       hessian_(j, n + k) += qu;
       hessian_(n + k, j) += qu;
       if (a > c) continue;
@@ -251,6 +288,10 @@ void InverseDynamicsCurvature::addExternalCurvature(int frame, const Eigen::Vect
       hessian_(n + k, n + j) += uu;
     }
   }
+  body_gradient_[frame].setZero();
+  body_hessian_[frame].setZero();
+  point_moment_[frame].setZero();
+  is_touched_[frame] = 0;
 }
 
 void InverseDynamicsCurvature::addContactCurvature() {
@@ -309,7 +350,7 @@ void InverseDynamicsCurvature::addContactCurvature() {
     h.block<3, 3>(0, 3) += by_v.transpose();
     h.block<3, 3>(9, 0) += by_psi;
     h.block<3, 3>(0, 9) += by_psi.transpose();
-    addExternalCurvature(j, p, g, h);
+    addExternalTerm(j, p, g, h);
   }
 }
 
@@ -329,7 +370,7 @@ void InverseDynamicsCurvature::addPointLoadCurvature(const std::vector<TwinPoint
     XiMatrix h = XiMatrix::Zero();
     h.block<3, 3>(0, 9) = -crossMatrix(F);
     h.block<3, 3>(9, 0) = crossMatrix(F);
-    addExternalCurvature(j, x, g, h);
+    addExternalTerm(j, x, g, h);
   }
 }
 
