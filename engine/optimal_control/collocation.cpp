@@ -21,6 +21,7 @@ OcpSolution solveCollocation(const AvatarSystem& avatar, const OcpProblem& probl
   s.status = r.status;
   s.iterations = r.iterations;
   s.objective = r.objective;
+  s.optimality_error = r.optimality_error;
   s.max_constraint_violation = r.constraint_violation;
   s.wall_s = r.wall_s;
   if (r.x.size() == nlp.numVariables()) {
@@ -40,6 +41,10 @@ OcpSolution solveCollocation(const AvatarSystem& avatar, const OcpProblem& probl
       if (miss > options.ipopt.constraint_tolerance) {
         os << "; point '" << target_point << "' misses its target by " << miss
            << " m at t = " << target_time << " s";
+      }
+      if (isInfeasibleStatus(r.status)) {
+        s.binding = nlp.bindingConstraint(r.x, r.constraint_multipliers);
+        os << "; the constraint it could least meet: " << s.binding.description;
       }
       s.message = os.str();
     }

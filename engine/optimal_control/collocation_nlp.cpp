@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "engine/multibody/twin_algorithms.h"
@@ -236,6 +237,92 @@ std::string CollocationNlp::variableName(int i) const {
   static const char* const kKinds[] = {"q/", "u/", "udot/", "tau/"};
   const int point = i / (4 * nf_), kind = (i / nf_) % 4;
   return kKinds[kind] + freeDofName(i % nf_) + " at collocation point " + std::to_string(point);
+}
+
+BindingConstraint CollocationNlp::bindingConstraint(const Eigen::VectorXd& x,
+                                                    const Eigen::VectorXd& multipliers) {
+  const int m = numConstraints(), n = numVariables();
+  Eigen::VectorXd g(m), xl(n), xu(n), gl(m), gu(m), sx(n), sg(m);
+  constraints(x.data(), g.data());
+  bounds(xl, xu, gl, gu);
+  double f_scale = 1.0;
+  if (!scaling(f_scale, sx, sg)) sg.setOnes();
+  int worst = -1;
+  double worst_scaled = 0.0, violation = 0.0;
+  bool above = false;
+  for (int j = 0; j < m; ++j) {
+    const double over = g[j] - gu[j], under = gl[j] - g[j];
+    const double v = std::max(over, under);
+    if (v * sg[j] > worst_scaled) {
+      worst_scaled = v * sg[j];
+      worst = j;
+      violation = v;
+      above = over >= under;
+    }
+  }
+  // A strength limit the iterate holds at (within 1 % of the DOF's strength) or beyond, with the
+  // largest multiplier per unit of strength, binds before any other row: the other rows' misses
+  // are where the infeasibility was put, the strength is why.
+  const int ns = static_cast<int>(strength_dofs_.size());
+  auto strengthAt = [&](int j, double& tau_min, double& tau_max) {
+    const int r = j - first_strength_row_, p = r / (2 * ns), i = strength_dofs_[(r / 2) % ns];
+    twin_.strength().limitsAt(free_[i], x[var(p, kQ, i)], x[var(p, kU, i)], tau_min, tau_max);
+    return std::max({std::abs(tau_min), std::abs(tau_max), 1e-3});
+  };
+  double strongest_pull = 0.0;
+  for (int j = first_strength_row_; j < first_bound_row_ && multipliers.size() == m; ++j) {
+    double tau_min = 0.0, tau_max = 0.0;
+    const double strength = strengthAt(j, tau_min, tau_max);
+    const double pull = std::abs(multipliers[j]) * strength;
+    if (g[j] >= -0.01 * strength && pull > strongest_pull) {
+      strongest_pull = pull;
+      worst = j;
+      violation = std::max(0.0, g[j]);
+      above = true;
+    }
+  }
+  BindingConstraint b;
+  if (worst < 0) return b;
+  const double T = duration(x.data());
+  b.violation = violation;
+  std::ostringstream os;
+  os.precision(4);
+  if (worst < first_defect_row_) {
+    const int p = worst / nf_;
+    b.kind = "dynamics";
+    b.dof = freeDofName(worst % nf_);
+    b.time_s = layout_.fraction[p] * T;
+    os << "the inverse dynamics of " << b.dof << " at t = " << b.time_s << " s, off by "
+       << violation;
+  } else if (worst < first_target_row_) {
+    const int per_interval = (first_target_row_ - first_defect_row_) / p_.intervals;
+    const int k = (worst - first_defect_row_) / per_interval;
+    b.kind = "defect";
+    b.dof = freeDofName((worst - first_defect_row_) % nf_);
+    b.time_s = layout_.fraction[k * (points_ - 1) / p_.intervals] * T;
+    os << "the transcription of " << b.dof << " in the interval from t = " << b.time_s
+       << " s, off by " << violation;
+  } else if (worst >= first_strength_row_ && worst < first_bound_row_) {
+    const int r = worst - first_strength_row_, p = r / (2 * ns), s = (r / 2) % ns;
+    double tau_min = 0.0, tau_max = 0.0;
+    strengthAt(worst, tau_min, tau_max);
+    b.kind = "strength";
+    b.dof = freeDofName(strength_dofs_[s]);
+    b.sense = r % 2 == 0 ? "positive" : "negative";
+    b.time_s = layout_.fraction[p] * T;
+    os << "the strength of " << b.dof << " in its " << b.sense << " sense at t = " << b.time_s
+       << " s (" << layout_.fraction[p] * 100.0 << " % of the motion): the motion needs "
+       << x[var(p, kTau, strength_dofs_[s])] << " N m against a limit of "
+       << (r % 2 == 0 ? tau_max : tau_min) << " N m";
+  } else {
+    b.kind = worst < first_strength_row_ ? "target"
+             : worst >= first_speed_row_ ? "average_speed"
+                                         : "other";
+    os << constraintName(worst) << ", " << (above ? "above" : "below") << " its bound by "
+       << violation;
+  }
+  b.description = os.str();
+  return b;
 }
 
 std::string CollocationNlp::constraintName(int j) const {

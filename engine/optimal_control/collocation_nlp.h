@@ -88,6 +88,11 @@ class CollocationNlp : public NlpProblem {
 
   std::string variableName(int i) const override;
 
+  /// What binds at x with constraint multipliers `multipliers`: the strength limit x holds at or
+  /// beyond (within 1 % of the DOF's strength) with the largest multiplier per unit of strength,
+  /// else the row x meets least (largest violation on the problem as Ipopt scales it); described.
+  BindingConstraint bindingConstraint(const Eigen::VectorXd& x,
+                                      const Eigen::VectorXd& multipliers);
   std::string constraintName(int j) const override;
 
   /// Largest distance beyond tolerance of a point target, with the point's name and time.

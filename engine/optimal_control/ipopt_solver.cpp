@@ -1,6 +1,7 @@
 #include "engine/optimal_control/ipopt_solver.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
 #include <IpIpoptData.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
@@ -189,11 +190,17 @@ class TnlpAdapter : public Ipopt::TNLP {
   bool usesProblemHessian() const { return exact_hessian_; }
   bool wallTimeExceeded() const { return wall_time_exceeded_; }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number obj_value,
-                             Ipopt::Number inf_pr, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter,
+                             Ipopt::Number obj_value, Ipopt::Number inf_pr, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities* quantities) override {
     result_.iterations = iter;
+    // The optimality error of the original problem (not of the restoration phase's), at each
+    // iterate: at the end, that of the last one. (In finalize_solution Ipopt's quantities are not
+    // valid after every kind of stop.)
+    if (mode == Ipopt::RegularMode && quantities != nullptr)
+      result_.optimality_error = quantities->curr_nlp_error();
     if (!result_.callback_error.empty()) return false;
     if (options_.max_wall_s > 0.0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
@@ -272,7 +279,7 @@ class TnlpAdapter : public Ipopt::TNLP {
 std::string ipoptVersion() { return IPOPT_VERSION; }
 
 bool isInfeasibleStatus(const std::string& status) {
-  return status == "Infeasible_Problem_Detected" || status == "Restoration_Failed";
+  return status == "Infeasible_Problem_Detected";
 }
 
 IpoptResult solveWithIpopt(NlpProblem& problem, const IpoptOptions& o) {

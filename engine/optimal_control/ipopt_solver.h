@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -50,11 +51,17 @@ struct IpoptOptions {
 };
 
 struct IpoptResult {
-  bool success = false;  ///< solved to tolerance (or to the acceptable level)
-  std::string status;    ///< Ipopt's status, e.g. "Solve_Succeeded", "Infeasible_Problem_Detected"
+  /// Solved to tolerance ("Solve_Succeeded"; also "Solved_To_Acceptable_Level", which a problem
+  /// gets only when its options set an acceptable level).
+  bool success = false;
+  std::string status;  ///< Ipopt's status, e.g. "Solve_Succeeded", "Infeasible_Problem_Detected"
   int iterations = 0;
   double objective = 0.0;
-  double constraint_violation = 0.0;  ///< max |g - clamp(g, g_L, g_U)| at x
+  double constraint_violation = 0.0;  ///< max |g - clamp(g, g_L, g_U)| at x, the problem's units
+  /// Ipopt's optimality error on the scaled problem (the largest of its scaled dual
+  /// infeasibility, constraint violation and complementarity: what `tol` bounds) at the last
+  /// iterate outside the restoration phase; NaN when the solve stopped before a first iterate.
+  double optimality_error = std::numeric_limits<double>::quiet_NaN();
   double wall_s = 0.0;
   Eigen::VectorXd x;  ///< the last iterate (check `success`)
   Eigen::VectorXd constraint_multipliers;
@@ -66,9 +73,10 @@ struct IpoptResult {
   std::string callback_error;
 };
 
-/// Whether an Ipopt status says the problem is infeasible ("Infeasible_Problem_Detected", or
-/// "Restoration_Failed": the restoration phase found no feasible point), as opposed to a solve cut
-/// short or failed numerically.
+/// Whether an Ipopt status is its local-infeasibility verdict ("Infeasible_Problem_Detected": the
+/// iterates converged to a point that minimizes the constraint violation without meeting it), as
+/// opposed to a solve cut short or failed numerically ("Restoration_Failed" included: the
+/// restoration phase could not make progress, which says nothing about feasibility).
 bool isInfeasibleStatus(const std::string& status);
 
 /// The version of the Ipopt dhsim was built with ("3.11.9").

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -177,12 +178,34 @@ struct OcpProblem {
   bool strength_limits = false;
 };
 
+/// The constraint a solve could least meet at its last iterate: for Ipopt's local-infeasibility
+/// verdict, what the motion cannot do.
+struct BindingConstraint {
+  /// "strength" (a joint torque beyond the DOF's strength), "dynamics" (an inverse-dynamics
+  /// residual), "defect" (the transcription), "target" (a point target), "average_speed", or
+  /// "other" (a point bound, periodicity or coupling row); "" when there is none.
+  std::string kind;
+  std::string dof;    ///< the free DOF the row belongs to ("" for none)
+  /// For "strength": "positive" (tau above tau_max, the moment in the DOF's positive sense) or
+  /// "negative" (tau below tau_min).
+  std::string sense;
+  double time_s = 0.0;     ///< when in the motion (the collocation point, or the interval's start)
+  double violation = 0.0;  ///< by how much, in the row's own units (N m or N for strength)
+  std::string description;  ///< all of it in words
+};
+
 struct OcpSolution {
   bool success = false;
   std::string status;   ///< Ipopt's status ("Solve_Succeeded", ...)
   std::string message;  ///< on failure: what failed and the worst constraint
   int iterations = 0;
   double objective = 0.0;
+  /// Ipopt's optimality error on the scaled problem at the last iterate (what its `tol` bounds);
+  /// NaN when the solve stopped before a first iterate.
+  double optimality_error = std::numeric_limits<double>::quiet_NaN();
+  /// When Ipopt found the problem locally infeasible: the row it could least meet (largest
+  /// violation on the scaled problem).
+  BindingConstraint binding;
   /// Each goal's value at the solution (weight included): "effort", "metabolic", "displacement",
   /// "discomfort", "final_time", "joint_tracking", "point_tracking", "torque_rate", "residual".
   std::map<std::string, double> goals;

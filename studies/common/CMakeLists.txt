@@ -12,6 +12,7 @@ dhsim_add_study(common
     scenario_file.cpp
     scenario_posture.cpp
     solution_verification.cpp
+    solve_record.cpp
     stick_figure_plot.cpp
     time_series_plot.cpp
   DEPENDS dhsim_engine dhsim_models dhsim_controllers dhsim_physiology

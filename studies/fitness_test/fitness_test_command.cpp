@@ -245,16 +245,19 @@ nlohmann::json fatigueCheckJson(const TwoMileRunPrediction& run, const TwoMileRu
   nlohmann::json strength = nlohmann::json::object();
   for (int k = 0; k < physiology::kNumJointGroups; ++k)
     strength[physiology::toString(physiology::kAllJointGroups[k])] = run.fatigued_capacity[k];
-  return {{"checked", true},
-          {"needed", true},
-          {"gait_speed_m_s", run.fatigued_gait_speed_m_s},
-          {"strength_fraction", strength},
-          {"ipopt_status", run.fatigued_gait_status},
+  nlohmann::json j = {
+      {"checked", true},
+      {"needed", true},
+      {"gait_speed_m_s", run.fatigued_gait_speed_m_s},
+      {"strength_fraction", strength},
+      {"ipopt_status", run.fatigued_gait_status},
           {"feasible", run.fatigued_gait_feasible ? nlohmann::json(true)
                        : engine::isInfeasibleStatus(run.fatigued_gait_status)
                            ? nlohmann::json(false)
                            : nlohmann::json(nullptr)},
-          {"limits_pace", options.fatigue_limits_pace}};
+      {"limits_pace", options.fatigue_limits_pace}};
+  if (!run.fatigued_binding.empty()) j["binding_constraint"] = run.fatigued_binding;
+  return j;
 }
 
 /// Strides of the run's motion.glb.

@@ -214,8 +214,15 @@ class TwoMileRun {
       if (!infeasible)
         throw std::runtime_error("two_mile_run: the fatigued gait at " + fixedText(speedOf(at), 2) +
                                  " m/s was not solved: Ipopt " + fatigued.solution.status);
-      out_.limiting_factor =
-          std::string("fatigue_") + physiology::toString(physiology::kAllJointGroups[worst]);
+      // The group whose strength Ipopt could least meet; the most fatigued one when another
+      // constraint bound.
+      const engine::BindingConstraint& b = fatigued.solution.binding;
+      const std::optional<physiology::JointGroup> binding =
+          b.kind == "strength" ? physiology::jointGroupOfDof(b.dof) : std::nullopt;
+      out_.limiting_factor = std::string("fatigue_") +
+                             physiology::toString(binding ? *binding
+                                                          : physiology::kAllJointGroups[worst]);
+      out_.fatigued_binding = b.description;
       k = at - 1;
       if (k < candidate(o_.min_speed_m_s, true))
         throw std::runtime_error("two_mile_run: fatigue leaves no gait at " +

@@ -102,6 +102,8 @@ struct TwoMileRunPrediction {
   /// only when solved, unknown when it failed otherwise than by infeasibility).
   GroupValues fatigued_capacity{};
   std::string fatigued_gait_status;
+  /// When Ipopt found that gait infeasible: the constraint it could least meet, in words.
+  std::string fatigued_binding;
   double fatigued_gait_speed_m_s = 0.0;
   bool fatigued_gait_feasible = false;
 };

@@ -22,6 +22,7 @@
 #include "studies/common/motion_measures.h"
 #include "studies/common/result_folder.h"
 #include "studies/common/scenario_fields.h"
+#include "studies/common/solve_record.h"
 #include "studies/gait/gait_analysis.h"
 #include "studies/gait/gait_plots.h"
 #include "studies/gait/gait_problem.h"
@@ -120,11 +121,8 @@ void recordSolve(nlohmann::json& summary, nlohmann::json& timing, const GaitSolv
   }
   timing["solve_time_s"] = solution.wall_s;
   summary["blas_kernels"] = engine::blasKernels();
-  summary["ipopt_status"] = solution.status;
-  summary["iterations"] = solution.iterations;
-  summary["objective"] = solution.objective;
+  recordIpoptSolve(summary, solution);
   summary["goals"] = solution.goals;
-  summary["max_constraint_violation"] = solution.max_constraint_violation;
 }
 
 /// The whole stride replayed over the scenario's strides in the forward simulator, with the
@@ -212,7 +210,7 @@ int runGaitCommand(const GaitCommandOptions& o, std::ostream& out, std::ostream&
     const engine::OcpSolution& solution = solve.solution;
     recordSolve(summary, timing, solve);
     if (!solution.success) {
-      summary["status"] = "failed";
+      summary["status"] = solveStatus(solution);
       summary["message"] = solution.message;
       folder.commitFailure(summary);
       err << "dhsim gait: failed: " << solution.message << "\n";

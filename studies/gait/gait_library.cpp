@@ -217,10 +217,9 @@ LibraryGait GaitLibrary::gait(const GaitScenario& sc, const engine::OcpSolution*
     out.solution = engine::solveCollocation(*setup.avatar, setup.problem, warm);
     out.warm_started = true;
   }
-  const bool infeasible = engine::isInfeasibleStatus(out.solution.status);
-  if (!out.solution.success && !infeasible) {
-    // No neighbour, or its start ran out of iterations: the scenario's own guess. (A start from a
-    // neighbour that Ipopt finds infeasible is not tried again from further away.)
+  if (!out.solution.success) {
+    // No neighbour, or its start failed (whatever Ipopt said: a verdict of infeasibility from a
+    // neighbour's start is a verdict on that start only): the scenario's own guess.
     GaitSetup fresh = buildGait(sc);
     const double warm_s = out.solution.wall_s;
     const GaitSolve solve = solveGait(fresh, options, on_stage);

@@ -46,8 +46,9 @@ class GaitLibrary {
   /// The gait of `sc`: the stored one when the library holds a sound entry for its key; else
   /// solved — from `warm_start` (a solution of the same model and DOFs at a neighbouring condition,
   /// its forward motion rescaled to the new speed, with warmStartOptions) when given, from the
-  /// scenario's own guess otherwise, or when the neighbour's start ran out of iterations (not
-  /// when Ipopt found it infeasible) — and stored when the solve succeeded. `on_stage` is told what
+  /// scenario's own guess otherwise or when the neighbour's start failed in any way (Ipopt's
+  /// infeasibility verdict included: only the built-in guess's verdict stands) — and stored when
+  /// the solve succeeded. `on_stage` is told what
   /// is solved ("gait", "arms-held guess", ...). A failed solve is returned (success false) and not
   /// stored. Throws ScenarioError for a scenario buildGait refuses.
   LibraryGait gait(const GaitScenario& sc, const engine::OcpSolution* warm_start = nullptr,

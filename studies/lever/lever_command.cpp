@@ -20,6 +20,7 @@
 #include "models/avatar_description.h"
 #include "studies/common/result_folder.h"
 #include "studies/common/solution_verification.h"
+#include "studies/common/solve_record.h"
 #include "studies/common/time_series_plot.h"
 #include "studies/lever/lever_results.h"
 #include "studies/lever/lever_scenario.h"
@@ -156,14 +157,6 @@ engine::OcpSolution solvePull(const LeverCommandOptions& o, const LeverScenario&
   return engine::solveCollocation(*setup.avatar, setup.problem, options);
 }
 
-/// Ipopt's account of the solve in summary.json.
-void recordSolve(nlohmann::json& summary, const engine::OcpSolution& solution) {
-  summary["iterations"] = solution.iterations;
-  summary["ipopt_status"] = solution.status;
-  summary["objective"] = solution.objective;
-  summary["max_constraint_violation"] = solution.max_constraint_violation;
-}
-
 /// What a solved pull is checked and reported by besides its own trajectory.
 struct PullMeasures {
   LeverPathCheck path;           ///< the hands against their targets
@@ -253,9 +246,9 @@ int runLeverCommand(const LeverCommandOptions& o, std::ostream& out, std::ostrea
     if (const std::optional<std::string> unreachable = unreachableTarget(*setup, sc))
       return sealUnsolvedRun(folder, summary, "unreachable", *unreachable, out, err);
     const engine::OcpSolution solution = solvePull(o, sc, *setup, percentile, err);
-    recordSolve(summary, solution);
+    recordIpoptSolve(summary, solution);
     if (!solution.success)
-      return sealUnsolvedRun(folder, summary, "failed", solution.message, out, err);
+      return sealUnsolvedRun(folder, summary, solveStatus(solution), solution.message, out, err);
     summary["status"] = "solved";
     writeSolvedPull(folder, *setup, sc, solution, percentile, summary, out);
     return 0;

@@ -297,6 +297,7 @@ class March {
     }
     if (!found.solution.success) {
       last_failure_ = found.solution.status;
+      last_binding_ = found.solution.binding;
       event("gait_not_found", "at " + fixedText(speed, 2) + " m/s: " + found.solution.status);
       progress("  no gait: " + found.solution.status);
       known_[key] = -1;
@@ -410,25 +411,24 @@ class March {
     return index(best);
   }
 
-  /// No gait: Ipopt found the problem infeasible within the strength (the strength reason), or
-  /// the solve failed otherwise (its status: not a finding about the person).
+  /// No gait: Ipopt found the problem infeasible (from the built-in guess), ending the march by
+  /// the joint group whose strength bound ("strength_<group>"), or "gait_infeasible" when another
+  /// constraint did, with that constraint in words; or the solve failed otherwise
+  /// ("gait_not_solved", Ipopt's status: not a finding about the person).
   void endWithoutGait(const std::string& where) {
-    const bool infeasible = engine::isInfeasibleStatus(last_failure_);
-    if (infeasible) {
-      end("strength_" + weakestGroup(), "no gait " + where + " within strength " + scalesText());
+    if (engine::isInfeasibleStatus(last_failure_)) {
+      const std::optional<JointGroup> group = last_binding_.kind == "strength"
+                                                  ? physiology::jointGroupOfDof(last_binding_.dof)
+                                                  : std::nullopt;
+      end(group ? "strength_" + std::string(physiology::toString(*group)) : "gait_infeasible",
+          "no gait " + where + " within strength " + scalesText() + ": " +
+              last_binding_.description);
     } else {
       end("gait_not_solved", "no gait " + where + ": Ipopt " + last_failure_);
     }
   }
 
   int index(const MarchGait* g) const { return static_cast<int>(g - result_.gaits.data()); }
-
-  std::string weakestGroup() const {
-    int weakest = 0;
-    for (int g = 1; g < kNumJointGroups; ++g)
-      if (scale_[g] < scale_[weakest]) weakest = g;
-    return physiology::toString(physiology::kAllJointGroups[weakest]);
-  }
 
   void walkSegment() {
     const MarchSegment& seg = sc_.route[segment_];
@@ -510,6 +510,7 @@ class March {
   size_t change_ = 0;
   double replace_k_ = 1.0;
   std::string last_failure_;  ///< Ipopt's status of the last failed gait solve
+  engine::BindingConstraint last_binding_;  ///< and the constraint it could least meet
   int gait_ = -1;
   int solves_ = 0;
   int hits_ = 0;

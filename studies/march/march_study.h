@@ -95,7 +95,9 @@ struct MarchResult {
   bool completed = false;
   /// "route_completed", or why the march ended early: "core_temperature", "body_mass_loss",
   /// "heart_rate_max", "vo2max_overload", "strength_<group>" (Ipopt found no gait feasible within
-  /// the fatigued strength, or a group's mean load passed its residual capacity),
+  /// the fatigued strength from the built-in guess, the group's strength the constraint it could
+  /// least meet; or a group's mean load passed its residual capacity), "gait_infeasible" (no gait
+  /// feasible, another constraint binding),
   /// "gait_not_solved" (a gait solve failed otherwise: a numerical failure, not a finding), or a
   /// physiology event of leaving the model's range ("core_temperature_above_model_range", ...).
   std::string end_reason;

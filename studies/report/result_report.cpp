@@ -156,8 +156,10 @@ MotionsHtml motionsHtml(const fs::path& root) {
 std::string statusClass(const std::string& status) {
   static const std::set<std::string> kGood = {"solved", "ok", "completed", "reached", "passed"};
   if (kGood.count(status)) return "status-ok";
-  return status == "failed" || status == "not_solved" || status == "out_of_range" ? "status-failed"
-                                                                                  : "";
+  return status == "failed" || status == "not_solved" || status == "infeasible" ||
+                 status == "out_of_range"
+             ? "status-failed"
+             : "";
 }
 
 std::string resultHeader(const std::string& name, const nlohmann::json& summary) {

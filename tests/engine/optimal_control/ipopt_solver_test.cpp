@@ -86,6 +86,25 @@ TEST(IpoptSolver, InfeasibleProblemIsReportedAsFailed) {
   EXPECT_GT(r.constraint_violation, 1.0);
 }
 
+// Only Ipopt's local-infeasibility verdict counts as infeasible: a restoration phase that fails, a
+// limit or numerical trouble says nothing about the problem. Ipopt gives the verdict on a problem
+// that is infeasible.
+TEST(IpoptSolver, OnlyTheLocalInfeasibilityVerdictCountsAsInfeasible) {
+  for (const char* status : {"Restoration_Failed", "Maximum_Iterations_Exceeded",
+                             "Maximum_WallTime_Exceeded", "Error_In_Step_Computation",
+                             "Search_Direction_Becomes_Too_Small", "Invalid_Number_Detected"})
+    EXPECT_FALSE(isInfeasibleStatus(status)) << status;
+  Hs071 problem(200.0);
+  const IpoptResult verdict = solveWithIpopt(problem);
+  EXPECT_EQ(verdict.status, "Infeasible_Problem_Detected");
+  EXPECT_TRUE(isInfeasibleStatus(verdict.status));
+  EXPECT_GT(verdict.optimality_error, 0.0);
+  Hs071 feasible;
+  const IpoptResult solved = solveWithIpopt(feasible);
+  ASSERT_TRUE(solved.success);
+  EXPECT_LE(solved.optimality_error, IpoptOptions{}.tolerance);
+}
+
 TEST(IpoptSolver, IgnoresAnIpoptOptFileInTheWorkingDirectory) {
   const auto dir = std::filesystem::temp_directory_path() / "dhsim_ipopt_opt";
   std::filesystem::create_directories(dir);

@@ -296,9 +296,12 @@ TEST(GaitCommand, ASolveCutShortIsASealedFailureNamingTheWorstConstraint) {
       " --out " + out.string());
   EXPECT_EQ(run.exit_code, 1) << run.output;
   const nlohmann::json s = readJson(out / "summary.json");
-  EXPECT_EQ(s["status"], "failed");
+  EXPECT_EQ(s["status"], "not_solved");
   EXPECT_NE(s["message"].get<std::string>().find("largest constraint violation"),
             std::string::npos);
+  EXPECT_EQ(s["ipopt_status"], "Maximum_Iterations_Exceeded");
+  EXPECT_GT(s["constraint_violation"].get<double>(), 0.0);
+  EXPECT_GT(s["optimality_error"].get<double>(), 1e-4);  // not converged: above the tolerance
   for (const char* file : {"solution.sto", "grf.sto", "motion.glb", "verification.json"})
     EXPECT_FALSE(std::filesystem::exists(out / file)) << file;
 }

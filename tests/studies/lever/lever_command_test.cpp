@@ -321,7 +321,8 @@ TEST(LeverCommand, AnIterationOrTimeLimitIsASealedFailure) {
                               scenarioWith(dir, c.from, c.to) + " --out " + out.string());
     EXPECT_EQ(run.exit_code, 1) << c.to << run.output;
     const nlohmann::json s = readJson(out / "summary.json");
-    EXPECT_EQ(s["status"], "failed") << c.to;
+    EXPECT_EQ(s["status"], "not_solved") << c.to;
+    EXPECT_FALSE(s.contains("binding_constraint")) << "a limit is no verdict on the task";
     EXPECT_NE(s["message"].get<std::string>().find(c.status), std::string::npos) << s.dump(2);
     EXPECT_NE(s["ipopt_status"].get<std::string>().find(c.status), std::string::npos);
     for (const char* motion : {"solution.sto", "metabolic.sto", "motion.glb", "verification.json"})

@@ -246,7 +246,24 @@ TEST(MarchStudy, AWeakPersonsMarchEndsByStrengthWhereAStrongOneCompletes) {
                         dir, route, "{sex: male, percentile: 50, strength_scale: 0.5}", gait)),
                     library);
   EXPECT_FALSE(weak.completed);
-  EXPECT_EQ(weak.end_reason.rfind("strength_", 0), 0u) << weak.end_reason;
+  ASSERT_FALSE(weak.events.empty());
+  const std::string detail = weak.events.back().detail;
+  EXPECT_EQ(weak.end_reason.rfind("strength_", 0), 0u) << weak.end_reason << ": " << detail;
+  // No gait was feasible (Ipopt's verdict from the built-in guess), and the end names the strength
+  // that bound: a DOF of the group of the end reason (not simply the weakest group), its sense,
+  // when in the stride, what the motion needed and the limit.
+  ASSERT_NE(detail.find("no gait"), std::string::npos) << detail;
+  {
+    const std::string dof_at = "the strength of ";
+    const size_t at = detail.find(dof_at);
+    ASSERT_NE(at, std::string::npos) << detail;
+    const std::string dof = detail.substr(at + dof_at.size(),
+                                          detail.find(' ', at + dof_at.size()) - at - dof_at.size());
+    const auto group = physiology::jointGroupOfDof(dof);
+    ASSERT_TRUE(group.has_value()) << dof;
+    EXPECT_EQ(weak.end_reason, std::string("strength_") + toString(*group)) << detail;
+    EXPECT_NE(detail.find("against a limit of"), std::string::npos) << detail;
+  }
   EXPECT_GE(weak.gait_solves, 2);  // re-solved as the strength fell, until no gait was feasible
   EXPECT_LT(weak.end_s, 600.0);
   const MarchResult strong =
