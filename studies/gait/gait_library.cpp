@@ -212,7 +212,7 @@ LibraryGait GaitLibrary::gait(const GaitScenario& sc, const engine::OcpSolution*
     setup.problem.duration_s = std::clamp(warm_start->duration_s, setup.problem.min_duration_s,
                                           setup.problem.max_duration_s);
     if (on_stage) on_stage("gait (from a neighbouring gait)");
-    engine::CollocationOptions warm = warmStartOptions(options);
+    engine::CollocationOptions warm = options;  // not warmStartOptions: see the header
     warm.ipopt.max_iterations = std::min(warm.ipopt.max_iterations, kWarmStartMaxIterations);
     out.solution = engine::solveCollocation(*setup.avatar, setup.problem, warm);
     out.warm_started = true;

@@ -45,7 +45,10 @@ class GaitLibrary {
 
   /// The gait of `sc`: the stored one when the library holds a sound entry for its key; else
   /// solved — from `warm_start` (a solution of the same model and DOFs at a neighbouring condition,
-  /// its forward motion rescaled to the new speed, with warmStartOptions) when given, from the
+  /// its forward motion rescaled to the new speed, with the scenario's own options: the small
+  /// barrier of warmStartOptions, made for a start at a simpler problem's solution, took the hot
+  /// march's first fatigued gait (strength 0.85/0.95/0.90) past 1,500 iterations where the plain
+  /// options solved it in 1.3 s) when given, from the
   /// scenario's own guess otherwise or when the neighbour's start failed in any way (Ipopt's
   /// infeasibility verdict included: only the built-in guess's verdict stands) — and stored when
   /// the solve succeeded. `on_stage` is told what

@@ -336,6 +336,26 @@ TEST(MarchCommand, TheTimelineBalancesEnergyAndWaterAndDownhillCostsLess) {
   EXPECT_EQ(s["end_reason"], "route_completed");
   EXPECT_NEAR(s["end_distance_km"].get<double>(), 12 * 60 * 1.3 / 1000.0, 1e-9);
 
+  // Run again from the gait library the first run filled: every gait from it, and the same
+  // result byte for byte (what the library held is in timing.json alone).
+  const fs::path again = dir / "again";
+  const test::CommandRun warm =
+      test::runDhsim("march --scenario " + file + " --cache " + (dir / "gaits").string() +
+                     " --out " + again.string() + " --quiet --no-report");
+  ASSERT_EQ(warm.exit_code, 0) << warm.output;
+  const nlohmann::json cold_timing = readJson(out / "timing.json");
+  const nlohmann::json warm_timing = readJson(again / "timing.json");
+  EXPECT_GT(cold_timing["gait_solves"].get<int>(), 0);
+  EXPECT_EQ(warm_timing["gait_solves"], 0);
+  EXPECT_EQ(warm_timing["cache_hits"], cold_timing["gait_solves"]);
+  auto bytes = [](const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  for (const char* f : {"summary.json", "march.sto", "physiology.sto", "gaits/00/solution.sto",
+                        "gaits/01/summary.json"})
+    EXPECT_TRUE(bytes(out / f) == bytes(again / f)) << f;
+
   // motion.glb walks the route stretch by stretch: level, then downhill from 6 min (0.468 km),
   // end to end along the route and along the animation, each with the gait walked there.
   const nlohmann::json& stretches = s["motion"];
