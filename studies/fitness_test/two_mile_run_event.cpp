@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/optimal_control/ipopt_solver.h"
@@ -106,7 +107,7 @@ class TwoMileRun {
       rate_of_speed_ = [=](double v) { return r0 * v / v0; };  // its cost per metre held
       out_.speed_m_s = v0;
       out_.race_gait = static_cast<int>(solved_.at(below));
-      out_.limiting_factor = capped ? "strength_" + bindingGroup(lo.gait) : "max_speed";
+      out_.limiting_factor = capped ? "strength_" + cappingGroup(lo.gait) : "max_speed";
     }
     followPhysiology(below);
     if (o_.replay_strides > 0) replay();
@@ -137,6 +138,7 @@ class TwoMileRun {
     if (!found.solution.success) {
       last_status_ = found.solution.status;
       last_infeasible_ = engine::isInfeasibleStatus(last_status_);
+      last_binding_ = found.solution.binding;
       out_.unsolved.push_back(fixedText(v, 2) + " m/s: " + last_status_);
       if (o_.progress) o_.progress("two_mile_run:   no gait: Ipopt " + last_status_);
       return nullptr;
@@ -171,6 +173,16 @@ class TwoMileRun {
   }
   /// Of the groups at (within 1 % of) their strength somewhere in the gait, the one with the
   /// highest mean load.
+  /// The joint group whose strength bound the faster candidate Ipopt found infeasible; when
+  /// another constraint bound, the group of the fastest gait at its strength with the highest
+  /// mean load.
+  std::string cappingGroup(const MarchGait& fastest) const {
+    const std::optional<physiology::JointGroup> group =
+        last_binding_.kind == "strength" ? physiology::jointGroupOfDof(last_binding_.dof)
+                                         : std::nullopt;
+    return group ? physiology::toString(*group) : bindingGroup(fastest);
+  }
+
   static std::string bindingGroup(const MarchGait& g) {
     const double peak = g.peak_load[mostLoadedIndex(g)];
     int binding = mostLoadedIndex(g);
@@ -336,6 +348,7 @@ class TwoMileRun {
   std::function<double(double)> rate_of_speed_;
   std::string last_status_;
   bool last_infeasible_ = false;
+  engine::BindingConstraint last_binding_;  ///< of the last candidate Ipopt found infeasible
 };
 
 }  // namespace
