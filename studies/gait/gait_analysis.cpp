@@ -198,6 +198,10 @@ nlohmann::json gaitMeasuresJson(const GaitMeasures& m) {
   j["max_residual"] = m.max_residual;
   j["normal_impulse_Ns"] = m.normal_impulse_Ns;
   j["weight_impulse_Ns"] = m.weight_impulse_Ns;
+  // How well the stride carries the body: over a periodic stride the normal impulse equals the
+  // weight's, so its miss is the mesh's (the heel strike resolved or not), %.
+  j["impulse_error_pct"] =
+      m.weight_impulse_Ns > 0.0 ? 100.0 * (m.normal_impulse_Ns / m.weight_impulse_Ns - 1.0) : 0.0;
   return j;
 }
 

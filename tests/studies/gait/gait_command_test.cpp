@@ -220,6 +220,7 @@ TEST(GaitCommand, SagittalWalkIsPeriodicCarriesTheWeightAndAlternatesTheFeet) {
   const double impulse = simpson(grf, grf.findColumn("foot_r/force_z_N")) +
                          simpson(grf, grf.findColumn("foot_l/force_z_N"));
   EXPECT_NEAR(impulse / (weight * T), 1.0, 0.005);
+  EXPECT_NEAR(s["impulse_error_pct"].get<double>(), 100.0 * (impulse / (weight * T) - 1.0), 1e-3);
 
   // The feet alternate: each has a stance (carrying weight) and a swing (off the ground), and at
   // some time one carries the body alone.
