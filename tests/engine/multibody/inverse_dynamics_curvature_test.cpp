@@ -25,15 +25,25 @@
 // Counts heap allocations while enabled, to check that compute() allocates nothing: malloc itself
 // is interposed (glibc's __libc_malloc underneath), since Eigen allocates with malloc and operator
 // new calls it too.
-extern "C" void* __libc_malloc(std::size_t size);
+// Under AddressSanitizer, which owns malloc, the count is left out (the plain build checks it).
+#if defined(__SANITIZE_ADDRESS__)
+#define DHSIM_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DHSIM_ADDRESS_SANITIZER 1
+#endif
+#endif
 namespace {
 bool g_count_allocations = false;
 long g_allocations = 0;
 }  // namespace
+#if !defined(DHSIM_ADDRESS_SANITIZER)
+extern "C" void* __libc_malloc(std::size_t size);
 extern "C" void* malloc(std::size_t size) {
   if (g_count_allocations) ++g_allocations;
   return __libc_malloc(size);
 }
+#endif
 
 namespace dhsim::engine {
 namespace {
@@ -286,6 +296,9 @@ TEST_P(InverseDynamicsCurvatureTest, ComparisonDetectsMissingContactAndWrongMult
 }
 
 TEST_P(InverseDynamicsCurvatureTest, ComputeDoesNotAllocate) {
+#if defined(DHSIM_ADDRESS_SANITIZER)
+  GTEST_SKIP() << "AddressSanitizer owns malloc: the allocations are counted in the plain build";
+#endif
   const auto avatar = fullSystem(GetParam());
   const MultibodyTwin twin(*avatar);
   InverseDynamicsCurvature curvature(twin);
