@@ -6,47 +6,17 @@
 #include "engine/multibody/dual.h"
 
 namespace dhsim::engine {
-namespace {
-
-SpatialVector spatial(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
-  SpatialVector s;
-  s << top, bottom;
-  return s;
-}
-
-/// (v x*) I - I (v x) of a body of mass m with first moment h and inertia I_O about the ground
-/// origin (ground axes), by 3x3 blocks: with W = [w]x and A = I_O,
-/// [[W A - A W - (V H + H V), K], [-K, 0]], K = [w x h + m v_O]x; symmetric.
-SpatialMatrix biasMatrix(const SpatialVector& v, double mass_kg, const Eigen::Vector3d& h,
-                         const Eigen::Matrix3d& inertia_O) {
-  const Eigen::Vector3d w = v.head<3>(), v_O = v.tail<3>();
-  const Eigen::Matrix3d WA = crossMatrix(w) * inertia_O;
-  const Eigen::Matrix3d K = crossMatrix(w.cross(h) + mass_kg * v_O);
-  SpatialMatrix B;
-  B.topLeftCorner<3, 3>() = WA + WA.transpose() - h * v_O.transpose() - v_O * h.transpose() +
-                            2.0 * v_O.dot(h) * Eigen::Matrix3d::Identity();
-  B.topRightCorner<3, 3>() = K;
-  B.bottomLeftCorner<3, 3>() = -K;
-  B.bottomRightCorner<3, 3>().setZero();
-  return B;
-}
-
-}  // namespace
 
 InverseDynamicsCurvature::InverseDynamicsCurvature(const MultibodyTwin& twin)
     : twin_(twin), positions_(twin) {
   const int nf = twin.numFrames(), n = twin.numDofs();
   const std::vector<TwinFrame>& frames = twin.frames();
-  path_.resize(nf);
+  path_ = twin.dofPaths();
   size_t longest = 0;
-  for (int f = 0; f < nf; ++f) {
-    if (frames[f].parent >= 0) path_[f] = path_[frames[f].parent];
-    if (frames[f].dof >= 0) path_[f].push_back(frames[f].dof);
-    longest = std::max(longest, path_[f].size());
-  }
+  for (const std::vector<int>& path : path_) longest = std::max(longest, path.size());
   parent_frame_.resize(n);
   for (int k = 0; k < n; ++k) parent_frame_[k] = frames[twin.dofFrames()[k]].parent;
-  a_ground_ = spatial(Eigen::Vector3d::Zero(), -twin.gravity_G_m_s2());
+  a_ground_ = spatialVector(Eigen::Vector3d::Zero(), -twin.gravity_G_m_s2());
   for (auto* v : {&velocity_, &acceleration_, &psi_, &momentum_, &force_, &psi_momentum_, &g_})
     v->resize(nf);
   for (auto* m : {&inertia_, &bias_, &psi_bias_}) m->resize(nf);
@@ -102,8 +72,7 @@ void InverseDynamicsCurvature::computeBodiesAndComposites(const Eigen::VectorXd&
           parent >= 0 ? Eigen::Vector3d(positions_.R_GF[parent].col(2)) : Eigen::Vector3d::UnitZ();
       const Eigen::Vector3d origin =
           parent >= 0 ? positions_.p_GF_m[parent] : Eigen::Vector3d::Zero();
-      const SpatialVector s =
-          row.prismatic ? spatial(Eigen::Vector3d::Zero(), z) : spatial(z, origin.cross(z));
+      const SpatialVector s = jointAxis(row.prismatic, z, origin);
       axis_[row.dof] = s;
       v += s * u[row.dof];
       a += s * udot[row.dof] + crossMotion(v, s) * u[row.dof];
@@ -122,14 +91,10 @@ void InverseDynamicsCurvature::computeBodiesAndComposites(const Eigen::VectorXd&
       g_[f].setZero();
       continue;
     }
-    const Eigen::Matrix3d& R = positions_.R_GF[f];
-    const Eigen::Vector3d& p = positions_.p_GF_m[f];
-    const Eigen::Vector3d h_frame = R * row.first_moment_F_kg_m;
-    const Eigen::Vector3d h_ground = row.mass_kg * p + h_frame;
-    const Eigen::Matrix3d cross_frame = crossMatrix(h_frame), cross_ground = crossMatrix(h_ground);
-    const Eigen::Matrix3d inertia_O =
-        R * row.inertia_F_kg_m2 * R.transpose() +
-        (cross_frame * cross_frame - cross_ground * cross_ground) / row.mass_kg;
+    Eigen::Vector3d h_ground;
+    Eigen::Matrix3d inertia_O;
+    setGroundInertia(h_ground, inertia_O, row.mass_kg, row.first_moment_F_kg_m,
+                     row.inertia_F_kg_m2, positions_.R_GF[f], positions_.p_GF_m[f]);
     const SpatialMatrix I = spatialInertia(row.mass_kg, h_ground, inertia_O);
     inertia_[f] = I;
     const SpatialVector h = I * v, y = I * psi;
@@ -137,8 +102,8 @@ void InverseDynamicsCurvature::computeBodiesAndComposites(const Eigen::VectorXd&
     force_[f] = I * a + crossForce(v, h);
     psi_momentum_[f] = y;
     g_[f] = crossForce(psi, h) + I * crossMotion(v, psi) - crossForce(v, y);
-    bias_[f] = biasMatrix(v, row.mass_kg, h_ground, inertia_O);
-    psi_bias_[f] = biasMatrix(psi, row.mass_kg, h_ground, inertia_O);
+    setBiasMatrix(bias_[f], v, row.mass_kg, h_ground, inertia_O);
+    setBiasMatrix(psi_bias_[f], psi, row.mass_kg, h_ground, inertia_O);
   }
   for (int f = nf - 1; f >= 0; --f) {
     const int parent = frames[f].parent;

@@ -10,23 +10,13 @@ namespace {
 
 using ContactDual = Dual<9>;  // by the sphere's centre, angular velocity and centre velocity
 
-SpatialVector spatial(const Eigen::Vector3d& top, const Eigen::Vector3d& bottom) {
-  SpatialVector s;
-  s << top, bottom;
-  return s;
-}
-
 }  // namespace
 
 InverseDynamicsDerivatives::InverseDynamicsDerivatives(const MultibodyTwin& twin)
     : twin_(twin), positions_(twin) {
   const int nf = twin.numFrames(), n = twin.numDofs();
   const std::vector<TwinFrame>& frames = twin.frames();
-  path_.resize(nf);
-  for (int f = 0; f < nf; ++f) {
-    if (frames[f].parent >= 0) path_[f] = path_[frames[f].parent];
-    if (frames[f].dof >= 0) path_[f].push_back(frames[f].dof);
-  }
+  path_ = twin.dofPaths();
   descendants_.resize(n);
   for (int f = 0; f < nf; ++f) {
     if (frames[f].dof < 0) continue;
@@ -89,7 +79,7 @@ void InverseDynamicsDerivatives::compute(const Eigen::VectorXd& q, const Eigen::
     throw std::invalid_argument(
         "InverseDynamicsDerivatives::compute: q, u and udot need numDofs entries");
   twinPositions(twin_, q.data(), positions_);
-  const SpatialVector a_ground = spatial(Eigen::Vector3d::Zero(), -twin_.gravity_G_m_s2());
+  const SpatialVector a_ground = spatialVector(Eigen::Vector3d::Zero(), -twin_.gravity_G_m_s2());
   computeMotionAndInertia(u, udot, a_ground);
   clearDerivatives();
   addContactWrenches();
@@ -118,8 +108,7 @@ void InverseDynamicsDerivatives::computeMotionAndInertia(const Eigen::VectorXd& 
           parent >= 0 ? Eigen::Vector3d(positions_.R_GF[parent].col(2)) : Eigen::Vector3d::UnitZ();
       const Eigen::Vector3d origin =
           parent >= 0 ? positions_.p_GF_m[parent] : Eigen::Vector3d::Zero();
-      const SpatialVector s =
-          row.prismatic ? spatial(Eigen::Vector3d::Zero(), z) : spatial(z, origin.cross(z));
+      const SpatialVector s = jointAxis(row.prismatic, z, origin);
       axis_[row.dof] = s;
       v += s * u[row.dof];
       a += s * udot[row.dof] + crossMotion(v, s) * u[row.dof];
@@ -134,30 +123,15 @@ void InverseDynamicsDerivatives::computeMotionAndInertia(const Eigen::VectorXd& 
       inertial_force_[f].setZero();
       continue;
     }
-    const Eigen::Matrix3d& R = positions_.R_GF[f];
-    const Eigen::Vector3d& p = positions_.p_GF_m[f];
-    const Eigen::Vector3d h_frame = R * row.first_moment_F_kg_m;
-    const Eigen::Vector3d h_ground = row.mass_kg * p + h_frame;
-    const Eigen::Matrix3d cross_frame = crossMatrix(h_frame), cross_ground = crossMatrix(h_ground);
-    const Eigen::Matrix3d inertia_O =
-        R * row.inertia_F_kg_m2 * R.transpose() +
-        (cross_frame * cross_frame - cross_ground * cross_ground) / row.mass_kg;
+    Eigen::Vector3d h_ground;
+    Eigen::Matrix3d inertia_O;
+    setGroundInertia(h_ground, inertia_O, row.mass_kg, row.first_moment_F_kg_m,
+                     row.inertia_F_kg_m2, positions_.R_GF[f], positions_.p_GF_m[f]);
     const SpatialMatrix I = spatialInertia(row.mass_kg, h_ground, inertia_O);
     inertia_[f] = I;
     momentum_[f] = I * v;
     inertial_force_[f] = I * a + crossForce(v, momentum_[f]);
-    // (v x*) I - I (v x) by 3x3 blocks, with W = [w]x, V = [v_O]x, H = [h]x, A = I_O:
-    // [[W A - A W - (V H + H V), K], [-K, 0]], K = [w x h + m v_O]x, and A W = -(W A)^T.
-    const Eigen::Vector3d w_f = v.head<3>(), v_f = v.tail<3>();
-    const Eigen::Matrix3d WA = crossMatrix(w_f) * inertia_O;
-    const Eigen::Matrix3d K = crossMatrix(w_f.cross(h_ground) + row.mass_kg * v_f);
-    SpatialMatrix& B = bias_[f];
-    B.topLeftCorner<3, 3>() = WA + WA.transpose() - h_ground * v_f.transpose() -
-                              v_f * h_ground.transpose() +
-                              2.0 * v_f.dot(h_ground) * Eigen::Matrix3d::Identity();
-    B.topRightCorner<3, 3>() = K;
-    B.bottomLeftCorner<3, 3>() = -K;
-    B.bottomRightCorner<3, 3>().setZero();
+    setBiasMatrix(bias_[f], v, row.mass_kg, h_ground, inertia_O);
   }
 }
 
@@ -224,7 +198,7 @@ void InverseDynamicsDerivatives::addPointLoadWrenches(const std::vector<TwinPoin
     const int j = point.frame;
     const Eigen::Vector3d x = positions_.R_GF[j] * point.position_m + positions_.p_GF_m[j];
     touch(j);
-    frame_wrench_[j] += spatial(x.cross(load.force_G_N) + load.moment_G_Nm, load.force_G_N);
+    frame_wrench_[j] += spatialVector(x.cross(load.force_G_N) + load.moment_G_Nm, load.force_G_N);
     const std::vector<int>& path = path_[j];
     for (size_t a = 0; a < path.size(); ++a) {
       frame_wrench_by_q_[j].col(a).head<3>() +=

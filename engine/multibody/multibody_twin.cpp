@@ -105,6 +105,15 @@ MultibodyTwin::StrengthCurvature MultibodyTwin::strengthCurvature(int dof, doubl
   return out;
 }
 
+std::vector<std::vector<int>> MultibodyTwin::dofPaths() const {
+  std::vector<std::vector<int>> paths(frames_.size());
+  for (size_t f = 0; f < frames_.size(); ++f) {
+    if (frames_[f].parent >= 0) paths[f] = paths[frames_[f].parent];
+    if (frames_[f].dof >= 0) paths[f].push_back(frames_[f].dof);
+  }
+  return paths;
+}
+
 std::vector<TwinPointLoad> MultibodyTwin::externalLoadsAt(double t_s) const {
   std::vector<TwinPointLoad> out;
   externalLoadsAt(t_s, out);

@@ -64,6 +64,8 @@ class MultibodyTwin {
   const std::vector<TwinFrame>& frames() const { return frames_; }
   /// Frame index of each DOF's row.
   const std::vector<int>& dofFrames() const { return dof_frames_; }
+  /// Per frame, the DOFs on the path from the ground to it, root first (its own DOF last).
+  std::vector<std::vector<int>> dofPaths() const;
   const std::vector<PassiveJoint>& passiveJoints() const { return passive_; }
   const std::vector<ContactSphereInfo>& contactSpheres() const { return spheres_; }
   const TwinContactParameters& contactParameters() const { return contact_; }
