@@ -32,7 +32,8 @@ target_link_libraries(dhsim_test_main PUBLIC dhsim_engine GTest::gtest)
 dhsim_warnings(dhsim_test_main)
 
 # Models and fixtures shared by the test binaries.
-add_library(dhsim_test_support STATIC engine/builtin_avatars.cpp engine/test_models.cpp)
+add_library(dhsim_test_support STATIC engine/builtin_avatars.cpp engine/test_models.cpp
+  engine/multibody/twin_test_states.cpp)
 target_include_directories(dhsim_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dhsim_test_support PUBLIC dhsim_engine GTest::gtest)
 dhsim_warnings(dhsim_test_support)

@@ -30,4 +30,9 @@ void recordIpoptSolve(nlohmann::json& summary, const engine::OcpSolution& soluti
   }
 }
 
+std::optional<physiology::JointGroup> bindingJointGroup(const engine::BindingConstraint& binding) {
+  if (binding.kind != "strength") return std::nullopt;
+  return physiology::jointGroupOfDof(binding.dof);
+}
+
 }  // namespace dhsim::studies

@@ -4,9 +4,11 @@
 // and, for Ipopt's local-infeasibility verdict, the constraint it could least meet.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "engine/optimal_control/ocp_problem.h"
+#include "physiology/joint_group.h"
 
 namespace dhsim::studies {
 
@@ -20,5 +22,9 @@ std::string solveStatus(const engine::OcpSolution& solution);
 /// the problem infeasible, `binding_constraint` {kind, dof, sense, time_s, violation,
 /// description}.
 void recordIpoptSolve(nlohmann::json& summary, const engine::OcpSolution& solution);
+
+/// The joint group whose strength limit is `binding` (none when another constraint bound, or the
+/// DOF is in no group).
+std::optional<physiology::JointGroup> bindingJointGroup(const engine::BindingConstraint& binding);
 
 }  // namespace dhsim::studies

@@ -12,6 +12,7 @@
 #include "physiology/metabolic_equations.h"
 #include "physiology/physiology_run.h"
 #include "physiology/race_pace.h"
+#include "studies/common/solve_record.h"
 
 namespace dhsim::studies {
 namespace {
@@ -177,9 +178,7 @@ class TwoMileRun {
   /// another constraint bound, the group of the fastest gait at its strength with the highest
   /// mean load.
   std::string cappingGroup(const MarchGait& fastest) const {
-    const std::optional<physiology::JointGroup> group =
-        last_binding_.kind == "strength" ? physiology::jointGroupOfDof(last_binding_.dof)
-                                         : std::nullopt;
+    const std::optional<physiology::JointGroup> group = bindingJointGroup(last_binding_);
     return group ? physiology::toString(*group) : bindingGroup(fastest);
   }
 
@@ -229,8 +228,7 @@ class TwoMileRun {
       // The group whose strength Ipopt could least meet; the most fatigued one when another
       // constraint bound.
       const engine::BindingConstraint& b = fatigued.solution.binding;
-      const std::optional<physiology::JointGroup> binding =
-          b.kind == "strength" ? physiology::jointGroupOfDof(b.dof) : std::nullopt;
+      const std::optional<physiology::JointGroup> binding = bindingJointGroup(b);
       out_.limiting_factor = std::string("fatigue_") +
                              physiology::toString(binding ? *binding
                                                           : physiology::kAllJointGroups[worst]);

@@ -16,6 +16,7 @@
 #include "physiology/metabolic_equations.h"
 #include "physiology/muscle_pool_load.h"
 #include "physiology/physiology_run.h"
+#include "studies/common/solve_record.h"
 #include "studies/gait/gait_analysis.h"
 #include "studies/gait/gait_problem.h"
 
@@ -418,9 +419,7 @@ class March {
   /// ("gait_not_solved", Ipopt's status: not a finding about the person).
   void endWithoutGait(const std::string& where) {
     if (engine::isInfeasibleStatus(last_failure_)) {
-      const std::optional<JointGroup> group = last_binding_.kind == "strength"
-                                                  ? physiology::jointGroupOfDof(last_binding_.dof)
-                                                  : std::nullopt;
+      const std::optional<JointGroup> group = bindingJointGroup(last_binding_);
       end(group ? "strength_" + std::string(physiology::toString(*group)) : "gait_infeasible",
           "no gait " + where + " within strength " + scalesText() + ": " +
               last_binding_.description);

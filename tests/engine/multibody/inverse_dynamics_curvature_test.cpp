@@ -20,6 +20,7 @@
 #include "engine/multibody/inverse_dynamics_derivatives.h"
 #include "engine/multibody/multibody_twin.h"
 #include "tests/engine/builtin_avatars.h"
+#include "tests/engine/multibody/twin_test_states.h"
 #include "tests/engine/optimal_control/collocation_fixtures.h"
 
 // Counts heap allocations while enabled, to check that compute() allocates nothing: malloc itself
@@ -48,82 +49,19 @@ extern "C" void* malloc(std::size_t size) {
 namespace dhsim::engine {
 namespace {
 
-/// A system with every force element the twin models (without contact when `contact` is false).
-std::unique_ptr<AvatarSystem> fullSystem(bool with_hands, bool contact = true) {
-  AvatarSystemOptions o;
-  o.passive.enabled = true;
-  o.contact.feet = contact;
-  o.contact.hands = contact;
-  EquipmentItem pack;
-  pack.name = "backpack";
-  pack.segment = "thorax_upper";
-  pack.mass_kg = 20.0;
-  pack.com_m = Eigen::Vector3d(-0.05, -0.2, 0.1);
-  pack.inertia_kg_m2 = Eigen::Vector3d(0.4, 0.3, 0.2).asDiagonal();
-  o.equipment.push_back(pack);
-  o.ground_incline_rad = std::atan(0.12);
-  auto avatar =
-      std::make_unique<AvatarSystem>(test::builtinAvatar(with_hands), Conversion::Merged, o);
-  avatar->setExternalLoads(
-      {{"grip_r", [](double t) { return Eigen::Vector3d(30.0 * t, -12.0, 45.0); },
-        [](double t) { return Eigen::Vector3d(1.5, 2.0 * t, -0.7); }}});
-  return avatar;
-}
+using test::everyForceSystem;
 
-/// A random state: the joints within their limits but every fifth passive joint half a stop width
-/// beyond one (where the stop's moment curves), the lowest contact sphere 4 mm into the floor,
-/// speeds up to 1.5 rad/s or m/s so that spheres slide, accelerations up to 5, multipliers in
-/// [-1, 1], and a time for the point load.
+/// A random state (test::randomTwinState) with every fifth passive joint pushed into a stop and the
+/// lowest sphere sinking, multipliers in [-1, 1], and a time for the point load.
 struct RandomState {
   Eigen::VectorXd q, u, udot, lambda;
   double t_s = 0.0;
 };
 RandomState randomState(const AvatarSystem& avatar, const MultibodyTwin& twin, std::mt19937& rng) {
-  const models::AvatarModel& m = avatar.model();
+  const test::TwinState state = test::randomTwinState(avatar, twin, rng, {true, true});
   std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
-  RandomState s;
-  const int n = m.numDofs();
-  s.q = m.neutralPosture();
-  for (int k = 0; k < n; ++k) {
-    if (avatar.isGlobalDof(k)) {
-      s.q[k] += 0.3 * sym(rng);
-      continue;
-    }
-    const models::DhFrame& f = m.dof(k);
-    s.q[k] = f.lower + (0.05 + 0.9 * unit(rng)) * (f.upper - f.lower);
-  }
-  const std::vector<PassiveJoint>& passive = twin.passiveJoints();
-  for (size_t i = 0; i < passive.size(); i += 5) {
-    const PassiveJoint& p = passive[i];
-    s.q[p.dof] = unit(rng) < 0.5 ? p.upper + 0.5 * p.stop_width : p.lower - 0.5 * p.stop_width;
-  }
-  const int tz = m.dofIndex("pelvis_tz");
-  double lowest = INFINITY;
-  for (const ContactSphereInfo& sphere : twin.contactSpheres()) {
-    const Eigen::Isometry3d X = m.framePose(s.q, sphere.frame);
-    lowest = std::min(lowest, (X * sphere.centre_F_m).z() - sphere.radius_m);
-  }
-  if (!twin.contactSpheres().empty()) s.q[tz] += -lowest - 0.004;
-  s.u = 1.5 * Eigen::VectorXd::NullaryExpr(n, [&] { return sym(rng); });
-  // The lowest sphere moving down into the floor at 5 cm/s (by the pelvis's vertical speed), so
-  // that the smoothed force is not lifted by a fast upward motion.
-  int lowest_sphere = 0;
-  auto height = [&](const Eigen::VectorXd& q, int i) {
-    const ContactSphereInfo& sphere = twin.contactSpheres()[i];
-    return (m.framePose(q, sphere.frame) * sphere.centre_F_m).z();
-  };
-  for (int i = 0; i < static_cast<int>(twin.contactSpheres().size()); ++i)
-    if (height(s.q, i) - twin.contactSpheres()[i].radius_m <
-        height(s.q, lowest_sphere) - twin.contactSpheres()[lowest_sphere].radius_m)
-      lowest_sphere = i;
-  if (!twin.contactSpheres().empty()) {
-    const double dt = 1e-6;
-    const double v_z =
-        (height(s.q + dt * s.u, lowest_sphere) - height(s.q - dt * s.u, lowest_sphere)) / (2 * dt);
-    s.u[tz] += -v_z - 0.05;
-  }
-  s.udot = 5.0 * Eigen::VectorXd::NullaryExpr(n, [&] { return sym(rng); });
-  s.lambda = Eigen::VectorXd::NullaryExpr(n, [&] { return sym(rng); });
+  RandomState s{state.q, state.u, state.udot, {}, 0.0};
+  s.lambda = Eigen::VectorXd::NullaryExpr(s.q.size(), [&] { return sym(rng); });
   s.t_s = unit(rng);
   return s;
 }
@@ -189,7 +127,7 @@ constexpr double kTolerance = 1e-6;
 class InverseDynamicsCurvatureTest : public ::testing::TestWithParam<bool> {};
 
 TEST_P(InverseDynamicsCurvatureTest, EqualsCentralDifferencesOfTheExactGradient) {
-  const auto avatar = fullSystem(GetParam());
+  const auto avatar = everyForceSystem(GetParam());
   const MultibodyTwin twin(*avatar);
   const int n = avatar->numDofs();
   InverseDynamicsDerivatives derivatives(twin);
@@ -235,7 +173,7 @@ TEST_P(InverseDynamicsCurvatureTest, EqualsCentralDifferencesOfTheExactGradient)
 }
 
 TEST_P(InverseDynamicsCurvatureTest, IsSymmetricAsTheDifferencesAre) {
-  const auto avatar = fullSystem(GetParam());
+  const auto avatar = everyForceSystem(GetParam());
   const MultibodyTwin twin(*avatar);
   InverseDynamicsDerivatives derivatives(twin);
   InverseDynamicsCurvature curvature(twin);
@@ -263,8 +201,8 @@ TEST_P(InverseDynamicsCurvatureTest, IsSymmetricAsTheDifferencesAre) {
 /// multiplier changed by 0.5 in a single DOF (the pelvis's height), misses the differences by more
 /// than 100 times the tolerance.
 TEST_P(InverseDynamicsCurvatureTest, ComparisonDetectsMissingContactAndWrongMultipliers) {
-  const auto avatar = fullSystem(GetParam());
-  const auto no_contact = fullSystem(GetParam(), false);
+  const auto avatar = everyForceSystem(GetParam());
+  const auto no_contact = everyForceSystem(GetParam(), false);
   const MultibodyTwin twin(*avatar), twin_without(*no_contact);
   ASSERT_FALSE(twin.contactSpheres().empty());
   ASSERT_TRUE(twin_without.contactSpheres().empty());
@@ -299,7 +237,7 @@ TEST_P(InverseDynamicsCurvatureTest, ComputeDoesNotAllocate) {
 #if defined(DHSIM_ADDRESS_SANITIZER)
   GTEST_SKIP() << "AddressSanitizer owns malloc: the allocations are counted in the plain build";
 #endif
-  const auto avatar = fullSystem(GetParam());
+  const auto avatar = everyForceSystem(GetParam());
   const MultibodyTwin twin(*avatar);
   InverseDynamicsCurvature curvature(twin);
   std::mt19937 rng(3);

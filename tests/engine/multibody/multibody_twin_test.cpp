@@ -20,65 +20,24 @@
 #include "engine/multibody/multibody_twin.h"
 #include "models/joint_strength.h"
 #include "tests/engine/builtin_avatars.h"
+#include "tests/engine/multibody/twin_test_states.h"
 #include "tests/engine/optimal_control/collocation_fixtures.h"
 
 namespace dhsim::engine {
 namespace {
 
-/// A system with every force element the twin models.
-std::unique_ptr<AvatarSystem> fullSystem(bool with_hands) {
-  AvatarSystemOptions o;
-  o.passive.enabled = true;
-  o.contact.feet = true;
-  o.contact.hands = true;
-  EquipmentItem pack;
-  pack.name = "backpack";
-  pack.segment = "thorax_upper";
-  pack.mass_kg = 20.0;
-  pack.com_m = Eigen::Vector3d(-0.05, -0.2, 0.1);
-  pack.inertia_kg_m2 = Eigen::Vector3d(0.4, 0.3, 0.2).asDiagonal();
-  o.equipment.push_back(pack);
-  o.ground_incline_rad = std::atan(0.12);
-  auto avatar =
-      std::make_unique<AvatarSystem>(test::builtinAvatar(with_hands), Conversion::Merged, o);
-  avatar->setExternalLoads(
-      {{"grip_r", [](double t) { return Eigen::Vector3d(30.0 * t, -12.0, 45.0); },
-        [](double t) { return Eigen::Vector3d(1.5, 2.0 * t, -0.7); }}});
-  return avatar;
-}
+using test::everyForceSystem;
 
-/// A random state: every DOF within its limits (the stops' exponential region left out), the
-/// lowest contact sphere 4 mm into the floor, speeds up to 1.5 rad/s or m/s so that spheres slide,
-/// accelerations up to 5.
+/// A random state within the joint limits (test::randomTwinState: the stops' exponential region left
+/// out) and a time for the point load.
 struct RandomState {
   Eigen::VectorXd q, u, udot;
   double t_s = 0.0;
 };
 RandomState randomState(const AvatarSystem& avatar, const MultibodyTwin& twin, std::mt19937& rng) {
-  const models::AvatarModel& m = avatar.model();
-  std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
-  RandomState s;
-  const int n = m.numDofs();
-  s.q = m.neutralPosture();
-  for (int k = 0; k < n; ++k) {
-    if (avatar.isGlobalDof(k)) {
-      s.q[k] += 0.3 * sym(rng);
-      continue;
-    }
-    const models::DhFrame& f = m.dof(k);
-    s.q[k] = f.lower + (0.05 + 0.9 * unit(rng)) * (f.upper - f.lower);
-  }
-  const int tz = m.dofIndex("pelvis_tz");
-  double lowest = INFINITY;
-  for (const ContactSphereInfo& sphere : twin.contactSpheres()) {
-    const Eigen::Isometry3d X = m.framePose(s.q, sphere.frame);
-    lowest = std::min(lowest, (X * sphere.centre_F_m).z() - sphere.radius_m);
-  }
-  s.q[tz] += -lowest - 0.004;
-  s.u = 1.5 * Eigen::VectorXd::NullaryExpr(n, [&] { return sym(rng); });
-  s.udot = 5.0 * Eigen::VectorXd::NullaryExpr(n, [&] { return sym(rng); });
-  s.t_s = unit(rng);
-  return s;
+  const test::TwinState state = test::randomTwinState(avatar, twin, rng);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  return {state.q, state.u, state.udot, unit(rng)};
 }
 
 SimTK::State simbodyState(const AvatarSystem& avatar, const RandomState& s) {
@@ -92,7 +51,7 @@ SimTK::State simbodyState(const AvatarSystem& avatar, const RandomState& s) {
 class MultibodyTwinTest : public ::testing::TestWithParam<bool> {};
 
 TEST_P(MultibodyTwinTest, EqualsSimbodyAtRandomStatesWithContact) {
-  const auto avatar = fullSystem(GetParam());
+  const auto avatar = everyForceSystem(GetParam());
   const MultibodyTwin twin(*avatar);
   const models::AvatarModel& m = avatar->model();
   std::mt19937 rng(11);
@@ -138,7 +97,7 @@ TEST_P(MultibodyTwinTest, EqualsSimbodyAtRandomStatesWithContact) {
 }
 
 TEST_P(MultibodyTwinTest, DerivativesEqualCentralDifferencesOfSimbody) {
-  const auto avatar = fullSystem(GetParam());
+  const auto avatar = everyForceSystem(GetParam());
   const MultibodyTwin twin(*avatar);
   const int n = avatar->numDofs();
   InverseDynamicsDerivatives derivatives(twin);
@@ -308,7 +267,7 @@ TEST_P(MultibodyTwinTest, StrengthLimitsEqualSimbodyActuatorsAndTheirDifferences
 }
 
 TEST(DualInverseDynamicsDerivatives, ColumnsAreTheNamedDofs) {
-  const auto avatar = fullSystem(false);
+  const auto avatar = everyForceSystem(false);
   const MultibodyTwin twin(*avatar);
   std::mt19937 rng(2);
   const RandomState s = randomState(*avatar, twin, rng);

@@ -17,6 +17,7 @@
 #include "engine/simulation/trajectory_io.h"
 #include "models/avatar_description.h"
 #include "models/avatar_scaling.h"
+#include "studies/common/content_hash.h"
 #include "studies/common/motion_measures.h"
 #include "studies/gait/gait_problem.h"
 #include "tests/studies/study_test_support.h"
@@ -253,11 +254,6 @@ TEST(GaitCommand, SagittalWalkIsPeriodicCarriesTheWeightAndAlternatesTheFeet) {
   EXPECT_GT(s["double_support_pct"].get<double>(), 0.0);
 }
 
-std::string fileBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // The same inputs give the same result, byte for byte, in fresh processes: with and without
 // progress lines and the report, with one collocation thread or two, and with the heap laid out
 // differently (glibc's top padding moves every later allocation; its perturbation fills them).
@@ -282,10 +278,11 @@ TEST(GaitCommand, SameInputsGiveTheSameBytes) {
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
   for (const char* file : {"solution.sto", "grf.sto", "metabolic.sto", "summary.json"}) {
-    const std::string first = fileBytes(outs[0] / file);
+    const std::string first = dhsim::studies::fileBytes((outs[0] / file).string());
     ASSERT_FALSE(first.empty()) << file;
     for (size_t k = 1; k < outs.size(); ++k)
-      EXPECT_TRUE(fileBytes(outs[k] / file) == first) << file << " of run " << k;
+      EXPECT_TRUE(dhsim::studies::fileBytes((outs[k] / file).string()) == first)
+          << file << " of run " << k;
   }
 }
 

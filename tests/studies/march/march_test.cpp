@@ -16,6 +16,7 @@
 
 #include "engine/simulation/trajectory_io.h"
 #include "physiology/joint_group.h"
+#include "studies/common/content_hash.h"
 #include "studies/gait/gait_library.h"
 #include "studies/march/march_scenario.h"
 #include "studies/march/march_study.h"
@@ -348,13 +349,12 @@ TEST(MarchCommand, TheTimelineBalancesEnergyAndWaterAndDownhillCostsLess) {
   EXPECT_GT(cold_timing["gait_solves"].get<int>(), 0);
   EXPECT_EQ(warm_timing["gait_solves"], 0);
   EXPECT_EQ(warm_timing["cache_hits"], cold_timing["gait_solves"]);
-  auto bytes = [](const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
   for (const char* f : {"summary.json", "march.sto", "physiology.sto", "gaits/00/solution.sto",
-                        "gaits/01/summary.json"})
-    EXPECT_TRUE(bytes(out / f) == bytes(again / f)) << f;
+                        "gaits/01/summary.json"}) {
+    const std::string first = fileBytes((out / f).string());
+    EXPECT_FALSE(first.empty()) << f;
+    EXPECT_TRUE(fileBytes((again / f).string()) == first) << f;
+  }
 
   // motion.glb walks the route stretch by stretch: level, then downhill from 6 min (0.468 km),
   // end to end along the route and along the animation, each with the gait walked there.
@@ -377,10 +377,7 @@ TEST(MarchCommand, TheTimelineBalancesEnergyAndWaterAndDownhillCostsLess) {
   }
   EXPECT_TRUE(downhill_starts_at_6_min) << stretches.dump();
   // The report follows them with the march over the route.
-  const std::string report = [&] {
-    std::ifstream in(out / "report.html");
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }();
+  const std::string report = fileBytes((out / "report.html").string());
   EXPECT_NE(report.find("Core temperature and heart rate over the route (march.sto)"),
             std::string::npos);
 
